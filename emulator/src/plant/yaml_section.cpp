@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <numbers>
 #include <stdexcept>
 
@@ -240,6 +241,11 @@ void YamlSection::finish() const {
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
+  // Checked first because yaml-cpp 0.7 leaks its read buffer when reading throws, as reading a
+  // directory does; and "cannot open" would misname the problem.
+  if (std::filesystem::is_directory(path)) {
+    throw std::runtime_error(path + ": is a directory, not a YAML file. Name the file itself");
+  }
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {

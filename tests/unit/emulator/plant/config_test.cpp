@@ -95,6 +95,14 @@ TEST_F(PlantFileErrors, MapErrorsNameTheMapFile) {
   EXPECT_THAT(error, HasSubstr("plant_test_bad_map.yaml:2:5: walls[0] lacks the required key 'to_m'"));
 }
 
+TEST_F(PlantFileErrors, ADirectoryAsTheMapIsNamedAsOne) {
+  // Found by fuzzing the scenario loader: yaml-cpp threw out of its reader (and leaked) when
+  // handed a directory; the user needs to hear that the path names a directory.
+  const std::string error =
+      load_error("chassis:\n  kind: mecanum\nmap: " + std::string(HIL_BINARY_DIR) + "\n");
+  EXPECT_THAT(error, HasSubstr("is a directory, not a YAML file"));
+}
+
 TEST(PlantConfigValidation, DefaultWiringDrivesEveryWheelOnce) {
   PlantConfig config;
   config.chassis.kind = plant::DriveKind::kDifferential;

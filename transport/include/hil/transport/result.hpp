@@ -30,11 +30,13 @@ struct Error {
   std::string message;  // what, where and what to do, ready to show to a user
 };
 
-template <typename T>
-class [[nodiscard]] Result {
+// A value or an error, for any error type: the bench's trace code instantiates it with its own
+// Error (bench/include/hil/bench/trace/result.hpp), so one template serves both layers.
+template <typename T, typename E>
+class [[nodiscard]] BasicResult {
  public:
-  Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit like std::expected
-  Result(Error error) : state_(std::move(error)) {}  // NOLINT
+  BasicResult(T value) : state_(std::move(value)) {}  // NOLINT: implicit like std::expected
+  BasicResult(E error) : state_(std::move(error)) {}  // NOLINT
 
   [[nodiscard]] bool ok() const noexcept { return std::holds_alternative<T>(state_); }
   explicit operator bool() const noexcept { return ok(); }
@@ -42,7 +44,7 @@ class [[nodiscard]] Result {
   [[nodiscard]] T& value() & { return std::get<T>(state_); }
   [[nodiscard]] const T& value() const& { return std::get<T>(state_); }
   [[nodiscard]] T&& value() && { return std::get<T>(std::move(state_)); }
-  [[nodiscard]] const Error& error() const { return std::get<Error>(state_); }
+  [[nodiscard]] const E& error() const { return std::get<E>(state_); }
 
   T& operator*() & { return value(); }
   const T& operator*() const& { return value(); }
@@ -50,8 +52,11 @@ class [[nodiscard]] Result {
   const T* operator->() const { return &value(); }
 
  private:
-  std::variant<T, Error> state_;
+  std::variant<T, E> state_;
 };
+
+template <typename T>
+using Result = BasicResult<T, Error>;
 
 // Success without a value.
 struct Done {};

@@ -3,8 +3,8 @@
 // a recording that does not parse) are values the caller must look at. C++20 has no
 // std::expected, and clang-14 used for the fuzz builds lacks it.
 #include <string>
-#include <utility>
-#include <variant>
+
+#include "hil/transport/result.hpp"
 
 namespace hil::bench::trace {
 
@@ -22,29 +22,9 @@ struct Error {
 };
 
 template <typename T>
-class [[nodiscard]] Result {
- public:
-  Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit like std::expected
-  Result(Error error) : state_(std::move(error)) {}  // NOLINT
+using Result = transport::BasicResult<T, Error>;
 
-  [[nodiscard]] bool ok() const noexcept { return std::holds_alternative<T>(state_); }
-  explicit operator bool() const noexcept { return ok(); }
-
-  [[nodiscard]] T& value() & { return std::get<T>(state_); }
-  [[nodiscard]] const T& value() const& { return std::get<T>(state_); }
-  [[nodiscard]] T&& value() && { return std::get<T>(std::move(state_)); }
-  [[nodiscard]] const Error& error() const { return std::get<Error>(state_); }
-
-  T& operator*() & { return value(); }
-  const T& operator*() const& { return value(); }
-  T* operator->() { return &value(); }
-  const T* operator->() const { return &value(); }
-
- private:
-  std::variant<T, Error> state_;
-};
-
-struct Done {};
+using transport::Done;
 using Status = Result<Done>;
 
 }  // namespace hil::bench::trace
