@@ -16,18 +16,31 @@ add_library(hil_bench STATIC
   src/platform/conformance_probe.cpp
   src/platform/conformance_refusal_checks.cpp
   src/platform/emulator_endpoint.cpp
+  src/platform/hilemu_control.cpp
+  src/platform/hilemu_process.cpp
+  src/platform/inproc_run_session.cpp
   src/platform/inproc_session.cpp
   src/platform/message_link.cpp
   src/platform/protocol_platform.cpp
+  src/perf/clocks.cpp
+  src/perf/codec_rate.cpp
+  src/perf/lockstep_rate.cpp
+  src/perf/realtime_figures.cpp
+  src/perf/spread.cpp
+  src/platform/realtime_session.cpp
+  src/platform/session_factory.cpp
+  src/platform/wire_tap.cpp
   src/faults/active_link_faults.cpp
   src/faults/can_fault_channel.cpp
   src/faults/can_wire.cpp
   src/faults/engine.cpp
+  src/faults/plant_knobs.cpp
   src/faults/fault_spec.cpp
   src/faults/faulty_endpoint.cpp
   src/faults/rng.cpp
   src/faults/scheduler.cpp
   src/faults/serial_fault_channel.cpp
+  src/report/candump_wire_log.cpp
   src/report/console.cpp
   src/report/file_io.cpp
   src/report/html_report.cpp
@@ -35,7 +48,10 @@ add_library(hil_bench STATIC
   src/report/junit.cpp
   src/report/markup.cpp
   src/report/number_text.cpp
+  src/report/fixture_recording.cpp
   src/report/recording.cpp
+  src/report/recording_check.cpp
+  src/report/replay.cpp
   src/report/run_json.cpp
   src/report/run_record.cpp
   src/report/sample_columns.cpp
@@ -48,11 +64,14 @@ add_library(hil_bench STATIC
   src/report/trace_hash.cpp
   src/report/validate.cpp
   src/scenario/candump_codec.cpp
+  src/scenario/diagnosis.cpp
   src/scenario/emulator_applier.cpp
   src/scenario/expect_parse.cpp
   src/scenario/expectations.cpp
   src/scenario/fault_parse.cpp
   src/scenario/firmware_flags.cpp
+  src/scenario/inproc_link_faults.cpp
+  src/scenario/link_recovery.cpp
   src/scenario/mission_parse.cpp
   src/scenario/recorder.cpp
   src/scenario/run_scenario.cpp
@@ -81,6 +100,21 @@ add_executable(hilbench
   app/frame_command.cpp
   app/frame_budget.cpp
   app/conform_command.cpp
-  app/run_command.cpp)
-target_link_libraries(hilbench PRIVATE hil::bench hil::protocol_text CLI11::CLI11)
+  app/run_command.cpp
+  app/record_command.cpp
+  app/replay_command.cpp
+  app/perf_command.cpp
+  app/perf_report.cpp)
+target_link_libraries(hilbench PRIVATE hil::bench hil::protocol_text CLI11::CLI11
+  nlohmann_json::nlohmann_json)
 hil_target_options(hilbench)
+# `hilbench record` writes the bench version and the commit the build was configured from into
+# each recording's recording.json (re-run CMake to refresh the commit; empty outside a checkout).
+find_package(Git QUIET)
+set(hil_bench_commit "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE hil_bench_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+set_property(SOURCE app/record_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             HIL_BENCH_VERSION="${PROJECT_VERSION}" HIL_BENCH_COMMIT="${hil_bench_commit}")

@@ -3,6 +3,9 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "perf_command.hpp"
+#include "record_command.hpp"
+#include "replay_command.hpp"
 #include "run_command.hpp"
 
 int main(int argc, char** argv) {
@@ -13,6 +16,9 @@ int main(int argc, char** argv) {
   app::add_frame_command(cli, exit_code);
   app::add_conform_command(cli, exit_code);
   app::add_run_command(cli, exit_code);
+  app::add_perf_command(cli, exit_code);
+  app::add_record_command(cli, exit_code);
+  app::add_replay_command(cli, exit_code);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,8 +1,9 @@
 // `hilbench run`: loads every scenario first (a bad file is a configuration error before
-// anything runs), then runs each scenario and seed, `-j N` at a time in threads (each run is
-// lockstep and independent, so parallel runs give the same traces), printing a progress line as
-// each finishes, then the summary table and the closing line. Exit 0 all passed, 1 failures,
-// 2 usage or configuration errors.
+// anything runs), then runs each scenario and seed, `-j N` at a time in threads (in process each
+// run is lockstep and independent, so parallel runs give the same traces; over `--link pty`
+// each run spawns its own hilemu on its own pty), printing a progress line as each finishes,
+// then the summary table and the closing line. Exit 0 all passed, 1 failures, 2 usage or
+// configuration errors.
 #include "run_command.hpp"
 
 #include <atomic>
@@ -23,6 +24,7 @@
 #include "hil/bench/scenario/scenario_file.hpp"
 #include "hil/bench/scenario/suite.hpp"
 #include "hil/bench/trace/trace_files.hpp"
+#include "hil/transport/link_spec.hpp"
 
 namespace hil::bench::app {
 namespace {
@@ -54,6 +56,23 @@ struct JobOutcome {
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "hilbench run: %s\n", what.c_str());
   return kExitBadInput;
+}
+
+// Why runs on `link` cannot go in parallel, or nothing. In process and over spawned ptys every
+// run has its own emulator; one device or bus serves one run at a time.
+std::optional<std::string> parallel_error(const std::string& link) {
+  const auto spec = hil::transport::parse_link_spec(link);
+  if (!spec || std::holds_alternative<hil::transport::InprocLink>(*spec) ||
+      std::holds_alternative<hil::transport::PtySpawnLink>(*spec)) {
+    return std::nullopt;
+  }
+  if (std::holds_alternative<hil::transport::CanLink>(*spec)) {
+    return "-j above 1 with --link " + link +
+           ": every spawned hilemu is board node 1 on the same bus, so parallel runs would "
+           "drive each other's robots; use -j 1 (or --link pty for parallel runs)";
+  }
+  return "-j above 1 with --link " + link +
+         ": one device serves one run at a time; use -j 1 (or --link pty for parallel runs)";
 }
 
 std::optional<std::vector<sc::Scenario>> load_all(const std::vector<sc::SuiteEntry>& entries) {
@@ -117,6 +136,9 @@ int run_all(const RunCommandOptions& options) {
   if (options.jobs == 0) return usage_error("-j must be at least 1");
   if (!options.link.empty()) {
     if (auto problem = sc::link_support_error(options.link)) return usage_error(*problem);
+    if (options.jobs > 1) {
+      if (auto problem = parallel_error(options.link)) return usage_error(*problem);
+    }
   }
   const sc::SuiteListing listing = sc::discover_scenarios(options.paths);
   if (!listing.error.empty()) return usage_error(listing.error);
@@ -190,7 +212,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunCommandOptions>();
   CLI::App* run = app.add_subcommand("run", "Run scenario files (directories: every *.yaml inside, sorted)");
   run->add_option("paths", options->paths, "Scenario files or directories");
-  run->add_option("--link", options->link, "Link to run on, overriding the scenarios' (inproc)");
+  run->add_option("--link", options->link,
+                  "Link to run on, overriding the scenarios' (inproc): inproc | pty (spawns hilemu "
+                  "on a fresh pty per run) | can:IFACE (spawns hilemu on IFACE) | pty:PATH | "
+                  "serial:DEVICE@BAUD (a firmware already running: no ground truth, no plant "
+                  "faults)");
   run->add_option("--seed", options->seed, "Emulator seed, overriding the scenarios'");
   run->add_option("--seeds", options->seeds, "Run each scenario with this many seeds, from --seed up");
   run->add_option("--shard", options->shard, "Run only part K of N of the sorted list (K/N)");

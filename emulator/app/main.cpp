@@ -1,6 +1,7 @@
 // hilemu: the emulated robot (plant + firmware core) as a standalone real-time process serving
 // one link (pty, serial device or SocketCAN), for hosts that talk to it like to the real board.
 #include <signal.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -10,11 +11,14 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <variant>
 
+#include "control_channel.hpp"
 #include "hil/emulator/emulator.hpp"
 #include "hil/transport/link_spec.hpp"
 #include "link_pump.hpp"
+#include "plant_overrides.hpp"
 #include "pty_symlink.hpp"
 #include "served_link.hpp"
 
@@ -66,6 +70,9 @@ struct Options {
   std::uint64_t seed = 0;
   std::uint32_t watchdog_timeout_ms = hil::emulator::firmware::kDefaultWatchdogTimeoutMs;
   bool speed_mode_at_boot = false;
+  app::PlantOverrides overrides;
+  std::string control = "none";
+  std::uint32_t truth_period_ms = 10;
 };
 
 // What the real-time loop reports for hilemu's closing line.
@@ -81,8 +88,11 @@ struct PacingStats {
 // passes, one clock read per pass and no read after a quiet wait are what keep real time.
 // A machine too slow for real time makes the emulator slip rather than fall ever further
 // behind: a real board never answers late, so a bounded delay is the lesser deviation.
+// With a control channel, the emulator stops exactly at every truth record's time on the way,
+// and faults it receives apply from the present on.
 transport::Status run_real_time(hil::emulator::Emulator& emulator, app::LinkPump& pump,
-                                transport::Endpoint& endpoint, PacingStats& stats) {
+                                transport::Endpoint& endpoint, app::ControlChannel* control,
+                                PacingStats& stats) {
   const auto start = std::chrono::steady_clock::now();
   bool readable = true;  // the host may have written before the first pass
   while (g_stop_requested == 0) {
@@ -103,8 +113,30 @@ transport::Status run_real_time(hil::emulator::Emulator& emulator, app::LinkPump
       }
       stats.slipped_us += now_us - reachable_us;
     }
-    emulator.advance_to(std::min(now_us, reachable_us));
+    const std::uint64_t target_us = std::min(now_us, reachable_us);
+    // The control input is read once per truth period, not every pass: each read is a system
+    // call, a slow trap inside User-Mode Linux; faults apply within one truth period.
+    if (control != nullptr && control->next_truth_us() <= target_us) {
+      if (!control->receive(emulator)) {
+        std::cerr << "hilemu: the controller closed the control channel; stopping\n";
+        break;
+      }
+      while (control->next_truth_us() <= target_us) {
+        emulator.advance_to(control->next_truth_us());
+        control->send_truth(emulator);
+      }
+    }
+    emulator.advance_to(target_us);
     if (auto sent = pump.transmit(emulator); !sent) return sent;
+    if (readable) {
+      // Host input reaches the firmware at its next event (at most one BEMF slot away): the
+      // pass at that moment sends the answer, as a board's link interrupt would, instead of
+      // one kMinWait later. This is what keeps the command round trip under a millisecond.
+      std::this_thread::sleep_until(
+          start + std::chrono::microseconds(emulator.next_event_us() + stats.slipped_us));
+      readable = false;
+      continue;
+    }
     auto waited = endpoint.wait_readable(wait_before_next_pass(emulator));
     if (!waited) return waited.error();
     readable = *waited;
@@ -114,7 +146,8 @@ transport::Status run_real_time(hil::emulator::Emulator& emulator, app::LinkPump
 
 // Opens the link (and the --pty-link symlink), builds the emulator and serves until a signal.
 int serve(const Options& options, const transport::LinkSpec& spec) {
-  const hil::emulator::PlantConfig plant = hil::emulator::load_plant_config(options.robot);
+  hil::emulator::PlantConfig plant = hil::emulator::load_plant_config(options.robot);
+  app::apply_overrides(options.overrides, plant);
   auto link = app::open_served_link(spec);
   if (!link) {
     std::cerr << "hilemu: " << link.error().message << '\n';
@@ -136,13 +169,24 @@ int serve(const Options& options, const transport::LinkSpec& spec) {
   firmware.speed_mode_at_boot = options.speed_mode_at_boot;
   hil::emulator::Emulator emulator(plant, firmware, options.seed);
 
-  std::cout << link->device << std::endl;  // the first line, flushed: clients wait for it
+  // Before the ready line: a client may send SIGTERM as soon as it has read it.
   install_signal_handlers();
+  std::cout << link->device << std::endl;  // the first line, flushed: clients wait for it
+  std::optional<app::ControlChannel> control;
+  if (options.control == "stdio") {
+    control.emplace(STDIN_FILENO, STDOUT_FILENO, options.truth_period_ms * 1000ULL);
+  }
   PacingStats pacing;
-  const transport::Status served = run_real_time(emulator, pump, *link->endpoint, pacing);
+  const transport::Status served =
+      run_real_time(emulator, pump, *link->endpoint, control ? &*control : nullptr, pacing);
   std::cerr << "hilemu: stopped after " << emulator.now_us() / 1000U << " ms; "
             << pump.dropped() << " writes or frames the host did not take; slipped "
             << pacing.slipped_us / 1000U << " ms behind real time\n";
+  if (control) {
+    std::cerr << "hilemu: control channel: " << control->dropped_records()
+              << " truth records the controller had no room for, "
+              << control->rejected_records() << " records refused\n";
+  }
   if (!served) {
     std::cerr << "hilemu: " << served.error().message << '\n';
     return kExitLinkFailed;
@@ -172,7 +216,24 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(20U, hil::emulator::firmware::kMaxWatchdogTimeoutMs));
   cli.add_flag("--speed-mode-at-boot", options.speed_mode_at_boot,
                "start with Speed Mode (BEMF disabled) on, as a board configured so");
-  cli.footer("Exit status: 0 stopped by SIGINT/SIGTERM, 1 the link failed while serving, "
+  cli.add_option("--map", options.overrides.map_file,
+                 "map file replacing the plant file's map, e.g. fixtures/maps/open_floor.yaml");
+  cli.add_option("--wire", options.overrides.wires,
+                 "PORT:WHEEL[:reversed], repeated: replaces the plant's wiring as a whole; wheels "
+                 "by index (differential 0 left, 1 right; mecanum 0 front-left, 1 front-right, "
+                 "2 back-left, 3 back-right)");
+  cli.add_option("--control", options.control,
+                 "stdio: a control channel on stdin/stdout after the first line (JSON lines: "
+                 "ground-truth records out, plant faults and firmware resets in; hilemu stops "
+                 "when stdin closes); see docs/hilemu-control.md")
+      ->check(CLI::IsMember({"none", "stdio"}))
+      ->capture_default_str();
+  cli.add_option("--truth-period-ms", options.truth_period_ms,
+                 "with --control stdio: simulated time between ground-truth records")
+      ->check(CLI::Range(1U, 1000U))
+      ->capture_default_str();
+  cli.footer("Exit status: 0 stopped by SIGINT/SIGTERM (or, with --control stdio, stdin closed), "
+             "1 the link failed while serving, "
              "2 bad arguments, plant file or device.");
   try {
     cli.parse(argc, argv);

@@ -1,5 +1,6 @@
 #include "hil/bench/platform/inproc_session.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hil::bench::platform {
@@ -11,33 +12,51 @@ transport::Medium medium_of(const emulator::firmware::FirmwareConfig& firmware) 
                                                              : transport::Medium::kByteStream;
 }
 
-std::unique_ptr<transport::Endpoint> wrap(const InprocSessionConfig& config,
-                                          transport::Endpoint& inner) {
-  return config.wrap_endpoint ? config.wrap_endpoint(inner) : nullptr;
-}
-
 std::uint64_t period_us_of(const stack::RobotConfig& robot) {
   return static_cast<std::uint64_t>(std::llround(robot.control_period_s * 1e6));
 }
+
+// The fault channels see the link once per millisecond of simulated time, so what the fault channels
+// delay is delivered to the millisecond, as over a real link, not only once per control period.
+constexpr std::uint64_t kLinkServicePeriodUs = 1000;
 
 }  // namespace
 
 InprocSession::InprocSession(const InprocSessionConfig& config)
     : emulator_(std::make_unique<emulator::Emulator>(config.plant, config.firmware, config.seed)),
-      endpoint_(std::make_unique<EmulatorEndpoint>(*emulator_, medium_of(config.firmware),
-                                                   config.log_wire)),
-      wrapped_(wrap(config, *endpoint_)),
-      link_(std::make_unique<MessageLink>(wrapped_ ? *wrapped_ : *endpoint_)),
-      clock_(std::make_unique<EmulatorLinkClock>(*emulator_)),
-      platform_(std::make_unique<ProtocolPlatform>(*link_, *clock_, config.platform)),
-      runner_(std::make_unique<stack::Runner>(*platform_, config.robot)),
       period_us_(period_us_of(config.robot)),
-      connect_timeout_us_(config.connect_timeout_us) {}
+      connect_timeout_us_(config.connect_timeout_us) {
+  auto emulator_side =
+      std::make_unique<EmulatorEndpoint>(*emulator_, medium_of(config.firmware), config.log_wire);
+  endpoint_ = emulator_side.get();
+  link_endpoint_ = std::move(emulator_side);
+  if (config.link_faults) {
+    emulator::Emulator& emulator = *emulator_;
+    auto faulty = std::make_unique<faults::FaultyEndpoint>(
+        std::move(link_endpoint_), [&emulator] { return emulator.now_us(); }, *config.link_faults);
+    faulty_ = faulty.get();
+    link_endpoint_ = std::move(faulty);
+  }
+  if (config.wrap_endpoint) wrapped_ = config.wrap_endpoint(*link_endpoint_);
+  link_ = std::make_unique<MessageLink>(wrapped_ ? *wrapped_ : *link_endpoint_);
+  clock_ = std::make_unique<EmulatorLinkClock>(*emulator_);
+  platform_ = std::make_unique<ProtocolPlatform>(*link_, *clock_, config.platform);
+  runner_ = std::make_unique<stack::Runner>(*platform_, config.robot);
+}
 
 InprocSession::~InprocSession() = default;
 
 void InprocSession::step_link() {
-  clock_->wait_until(emulator_->now_us() + period_us_);
+  const std::uint64_t deadline_us = emulator_->now_us() + period_us_;
+  if (faulty_) {
+    while (emulator_->now_us() < deadline_us) {
+      clock_->wait_until(std::min(deadline_us, emulator_->now_us() + kLinkServicePeriodUs));
+      // Only a look: it moves what is due between the channels and the endpoints.
+      (void)faulty_->wait_readable(std::chrono::milliseconds(0));
+    }
+  } else {
+    clock_->wait_until(deadline_us);
+  }
   platform_->pump();
 }
 

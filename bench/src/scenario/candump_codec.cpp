@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "hil/bench/trace/candump_wire_log.hpp"
 #include "hil/transport/candump_log.hpp"
 
 namespace hil::bench::scenario {
@@ -34,6 +35,7 @@ trace::CandumpCodec candump_codec() {
     }
     return out;
   };
+  codec.parse = trace::parse_candump_wire_log;
   return codec;
 }
 

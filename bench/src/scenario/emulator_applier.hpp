@@ -25,7 +25,9 @@ class EmulatorFaultApplier final : public faults::FaultApplier {
   std::uint32_t resets_done_ = 0;
 };
 
-// Why the in-process run cannot play this timeline (what and what to do), or nothing.
+// Why a run without the bench's protocol link (a replay feeding recorded commands straight to
+// the emulator) cannot play this timeline (what and what to do), or nothing. Scenario runs play
+// every fault.
 [[nodiscard]] std::optional<std::string> unsupported_in_process(const faults::FaultTimeline& timeline);
 
 }  // namespace hil::bench::scenario::detail

@@ -1,4 +1,8 @@
-// The expectation sections: `expect` of the whole run and `expect` of each mission step.
+// The expectation sections: `expect` of the whole run and `expect` of each mission step, and
+// `compare` (the run against a fixture recording).
+#include <cmath>
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "firmware_flags.hpp"
@@ -78,6 +82,55 @@ PoseExpectation parse_pose(Fields& pose) {
   out.position_tolerance_m = pose.quantity("position_tolerance", Unit::length, Range::positive);
   out.heading_tolerance_rad = pose.quantity("heading_tolerance", Unit::angle, Range::positive);
   pose.finish();
+  return out;
+}
+
+// The `compare.bands` keys: a pose band carries its unit in the value, the per-wheel and
+// per-port bands in the key (their columns' units).
+struct BandKey {
+  const char* key;
+  trace::SampleField field;
+  std::optional<Unit> unit;
+};
+constexpr BandKey kBandKeys[] = {
+    {"truth_x", trace::SampleField::kTruthX, Unit::length},
+    {"truth_y", trace::SampleField::kTruthY, Unit::length},
+    {"truth_heading", trace::SampleField::kTruthHeading, Unit::angle},
+    {"wheel_speed_rad_s", trace::SampleField::kWheelSpeed, std::nullopt},
+    {"port_target_counts", trace::SampleField::kPortTarget, std::nullopt},
+    {"port_bemf_counts", trace::SampleField::kPortBemf, std::nullopt},
+};
+
+// Every key is recorded even when `compare` is absent, so the documentation test sees them.
+std::optional<RecordingComparison> parse_compare(Fields& root) {
+  const bool present = root.has("compare");
+  Fields compare = root.child("compare");
+  RecordingComparison out;
+  if (present) {
+    out.recording = compare.text("recording");
+    const std::filesystem::path folder = std::filesystem::path(compare.file()).parent_path();
+    out.recording_path = (folder / out.recording).lexically_normal().string();
+  } else {
+    compare.accept("recording");
+  }
+  out.time_shift_us = static_cast<std::uint64_t>(
+      std::llround(compare.quantity("time_shift", Unit::time, Range::non_negative, 0.0) * 1e6));
+  Fields bands = compare.child("bands");
+  for (const BandKey& band : kBandKeys) {
+    if (!bands.has(band.key)) {
+      bands.accept(band.key);
+      continue;
+    }
+    const double tolerance = band.unit ? bands.quantity(band.key, *band.unit, Range::non_negative)
+                                       : bands.number(band.key, Range::non_negative);
+    out.bands.push_back({band.field, tolerance});
+  }
+  bands.finish();
+  compare.finish();
+  if (!present) return std::nullopt;
+  if (out.bands.empty()) {
+    compare.fail("bands", "give at least one band, e.g. bands: {truth_x: 1 mm, truth_y: 1 mm}");
+  }
   return out;
 }
 
@@ -167,6 +220,7 @@ Expectations parse_expectations(Fields& root) {
   if (expect.has("rejection")) out.rejection_contains = expect.text("rejection");
   expect.accept("rejection");
   expect.finish();
+  out.compare = parse_compare(root);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "diagnosis.hpp"
 #include "firmware_flags.hpp"
 #include "hil/bench/scenario/wheel_pattern.hpp"
 #include "hil/stack/frames.hpp"
@@ -77,12 +78,23 @@ void check_step(const Scenario& scenario, std::size_t index, const StepObservati
   }
   const std::vector<std::string> names = wheel_names(scenario.plant.chassis.kind);
   const std::vector<WheelDirection> wheels = classify_wheels(observed.wheel_rotation_rad, kWheelFloorRad);
-  for (const std::string& problem : explain_wheels(expect.wheels, wheels, names)) {
-    out.push_back(label + ": " + problem);
-  }
   const std::vector<CommandSign> commands = classify_commands(observed.command_integral, kCommandFloor);
-  for (const std::string& problem : explain_commands(expect.command_signs, commands)) {
-    out.push_back(label + ": " + problem);
+  const std::vector<std::string> wheel_problems = explain_wheels(expect.wheels, wheels, names);
+  const std::vector<std::string> command_problems = explain_commands(expect.command_signs, commands);
+  // A wheel turning against its own command names the reversed motor; the command pattern then
+  // only shows the stack fighting it, so it gives way.
+  const std::optional<std::string> reversed =
+      wheel_problems.empty() && command_problems.empty()
+          ? std::nullopt
+          : explain_polarity(wheels, commands, scenario.robot.motors, names);
+  if (reversed) out.push_back(label + ": " + *reversed);
+  for (const std::string& problem : wheel_problems) out.push_back(label + ": " + problem);
+  if (!reversed) {
+    for (const std::string& problem : command_problems) out.push_back(label + ": " + problem);
+  }
+  // Geometry is judged only where the wheel pattern held: a swapped or reversed wheel explains more.
+  if (out.empty()) {
+    if (auto problem = check_turn_geometry(scenario, observed)) out.push_back(label + ": " + *problem);
   }
 }
 
@@ -192,6 +204,9 @@ std::vector<std::string> check_expectations(const Scenario& scenario, const RunO
     out.insert(out.end(), step_failures[i].begin(), step_failures[i].end());
   }
   check_run(scenario, run, out);
+  if (auto finding = diagnose_travel_distance(scenario, run, step_failures, out)) {
+    out.push_back(*finding);
+  }
   return out;
 }
 

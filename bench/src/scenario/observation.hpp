@@ -27,6 +27,7 @@ struct StepObservation {
 
 struct RunObservation {
   bool connected = false;
+  bool has_truth = true;  // false over a link the bench did not spawn: truth fields are NaN
   std::string connect_error;
   std::vector<StepObservation> steps;  // one per mission entry
   std::optional<stack::StepResult> mission;

@@ -1,6 +1,7 @@
 #include "recorder.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "hil/bench/platform/command_mapping.hpp"
 #include "hil/stack/frames.hpp"
@@ -10,6 +11,13 @@ namespace {
 
 trace::PoseWorld to_trace(const emulator::plant::PoseWorld& pose) {
   return {pose.x_m, pose.y_m, pose.heading_rad};
+}
+
+constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+
+// The truth pose, or NaN everywhere on a link without truth.
+trace::PoseWorld truth_pose(const std::optional<platform::TruthSample>& truth) {
+  return truth ? to_trace(truth->pose_world) : trace::PoseWorld{kUnknown, kUnknown, kUnknown};
 }
 
 // `pose` given in the frame of `origin` (x forward, y left), in the frame `origin` lives in.
@@ -66,7 +74,7 @@ double wire_value(std::uint8_t port, const stack::MotorCommand& command, std::in
   return 0.0;
 }
 
-Recorder::Recorder(const Scenario& scenario, platform::InprocSession& session, StepStarted on_step)
+Recorder::Recorder(const Scenario& scenario, platform::RunSession& session, StepStarted on_step)
     : scenario_(scenario), session_(session), on_step_(std::move(on_step)) {
   for (const stack::MotorCalibration& motor : scenario.robot.motors) ports_.push_back(motor.port);
   run_.steps.resize(scenario.mission.size());
@@ -74,18 +82,19 @@ Recorder::Recorder(const Scenario& scenario, platform::InprocSession& session, S
   for (StepObservation& step : run_.steps) step.wheel_rotation_rad.assign(wheels, 0.0);
 }
 
-std::uint64_t Recorder::mission_time_us() const { return session_.emulator().now_us() - start_us_; }
+std::uint64_t Recorder::mission_time_us() const { return session_.now_us() - start_us_; }
 
 trace::PoseWorld Recorder::relative_truth() const {
-  return relative_to(start_truth_, to_trace(session_.emulator().plant().ground_truth().pose_world));
+  return relative_to(start_truth_, truth_pose(session_.truth()));
 }
 
 void Recorder::mission_started() {
   run_.connected = true;
-  start_us_ = session_.emulator().now_us();
+  run_.has_truth = session_.truth().has_value();
+  start_us_ = session_.now_us();
   last_tick_us_ = start_us_;
-  start_truth_ = to_trace(session_.emulator().plant().ground_truth().pose_world);
-  const auto& wire = session_.endpoint().wire_log();
+  start_truth_ = truth_pose(session_.truth());
+  const auto& wire = session_.wire_log();
   wire_out_seen_ = wire.host_to_firmware.size();
   wire_in_seen_ = wire.firmware_to_host.size();
   if (!run_.steps.empty() && session_.runner().state().run == stack::RunState::running) {
@@ -133,9 +142,12 @@ void Recorder::integrate(double dt_s) {
 
   if (current_step_ >= run_.steps.size() || !run_.steps[current_step_].started) return;
   StepObservation& step = run_.steps[current_step_];
-  const emulator::GroundTruth truth = session_.emulator().plant().ground_truth();
-  for (std::size_t i = 0; i < step.wheel_rotation_rad.size(); ++i) {
-    step.wheel_rotation_rad[i] += truth.wheels[i].angular_speed_rad_s * dt_s;
+  // Real time: the newest truth record stands for the whole tick (records come at least as
+  // often as ticks, see RealtimeSession).
+  if (const std::optional<platform::TruthSample> truth = session_.truth()) {
+    for (std::size_t i = 0; i < step.wheel_rotation_rad.size(); ++i) {
+      step.wheel_rotation_rad[i] += truth->wheel_speed_rad_s[i] * dt_s;
+    }
   }
   const auto& telemetry = session_.platform().telemetry();
   for (const stack::MotorState& motor : stack.motors) {
@@ -147,8 +159,8 @@ void Recorder::integrate(double dt_s) {
 }
 
 void Recorder::take_wire(std::uint64_t t_us) {
-  const auto& wire = session_.endpoint().wire_log();
-  const bool can = scenario_.firmware.link == emulator::firmware::LinkKind::kCan;
+  const auto& wire = session_.wire_log();
+  const bool can = session_.medium() == transport::Medium::kCanFrames;
   const auto take = [&](const std::vector<std::uint8_t>& log, std::size_t& seen,
                         trace::WireDirection direction) {
     if (log.size() == seen) return;
@@ -169,24 +181,28 @@ void Recorder::take_sample(std::uint64_t t_us) {
   const stack::StackState& stack = session_.runner().state();
   const trace::PoseWorld odometry{stack.pose_world.x_m, stack.pose_world.y_m,
                                   stack.pose_world.heading_rad};
-  const trace::PoseWorld truth = relative_truth();
-  run_.max_odometry_position_error_m = std::max(
-      run_.max_odometry_position_error_m, std::hypot(odometry.x_m - truth.x_m, odometry.y_m - truth.y_m));
-  run_.max_odometry_heading_error_rad =
-      std::max(run_.max_odometry_heading_error_rad,
-               std::abs(stack::wrap_angle_rad(odometry.heading_rad - truth.heading_rad)));
+  const std::optional<platform::TruthSample> ground = session_.truth();
+  if (ground) {
+    const trace::PoseWorld truth = relative_to(start_truth_, truth_pose(ground));
+    run_.max_odometry_position_error_m =
+        std::max(run_.max_odometry_position_error_m,
+                 std::hypot(odometry.x_m - truth.x_m, odometry.y_m - truth.y_m));
+    run_.max_odometry_heading_error_rad =
+        std::max(run_.max_odometry_heading_error_rad,
+                 std::abs(stack::wrap_angle_rad(odometry.heading_rad - truth.heading_rad)));
+  }
   if (t_us < next_sample_us_) return;
   next_sample_us_ = t_us + scenario_.sample_period_us;
 
-  const emulator::GroundTruth ground = session_.emulator().plant().ground_truth();
   trace::Sample sample;
   sample.time_us = t_us;
-  sample.truth_world = to_trace(ground.pose_world);
+  sample.truth_world = truth_pose(ground);
   sample.odometry_world = compose(start_truth_, odometry);
   sample.plan_world = compose(start_truth_, plan_relative_);
   sample.setpoint_body = {stack.plan.vx_m_s, stack.plan.vy_m_s, stack.plan.wz_rad_s};
-  for (std::size_t i = 0; i < ground.wheel_count; ++i) {
-    sample.wheel_speed_rad_s.push_back(ground.wheels[i].angular_speed_rad_s);
+  const std::size_t wheels = emulator::plant::wheel_count(scenario_.plant.chassis.kind);
+  for (std::size_t i = 0; i < wheels; ++i) {
+    sample.wheel_speed_rad_s.push_back(ground ? ground->wheel_speed_rad_s[i] : kUnknown);
   }
   const auto& telemetry = session_.platform().telemetry();
   for (std::size_t i = 0; i < ports_.size(); ++i) {
@@ -205,7 +221,7 @@ void Recorder::take_sample(std::uint64_t t_us) {
 }
 
 void Recorder::after_tick() {
-  const std::uint64_t now_us = session_.emulator().now_us();
+  const std::uint64_t now_us = session_.now_us();
   const double dt_s = static_cast<double>(now_us - last_tick_us_) * 1e-6;
   last_tick_us_ = now_us;
   const std::uint64_t t_us = now_us - start_us_;
@@ -225,8 +241,8 @@ void Recorder::finish(bool timed_out) {
   trace::LinkStatistics& link = run_.link;
   link.frames_sent = platform.link().send_statistics().frames_sent;
   link.frames_received = counters.frames_ok;
-  link.bytes_sent = session_.endpoint().wire_log().host_to_firmware.size();
-  link.bytes_received = session_.endpoint().wire_log().firmware_to_host.size();
+  link.bytes_sent = session_.wire_log().host_to_firmware.size();
+  link.bytes_received = session_.wire_log().firmware_to_host.size();
   link.crc_errors = errors(protocol::Error::BadCrc);
   link.framing_errors = errors(protocol::Error::FrameTooShort) + errors(protocol::Error::FrameTooLong) +
                         errors(protocol::Error::BadCobs) + errors(protocol::Error::BadFrameVersion) +
@@ -235,6 +251,33 @@ void Recorder::finish(bool timed_out) {
   link.duplicates = errors(protocol::Error::Duplicate);
   link.link_losses = platform.statistics().link_losses;
   link.reconnects = platform.statistics().firmware_resets;
+}
+
+}  // namespace hil::bench::scenario::detail
+
+namespace hil::bench::scenario::detail {
+
+Scenario without_truth_expectations(const Scenario& scenario, const std::string& link,
+                                    std::vector<std::string>& failures) {
+  const std::string why = " needs ground truth, which only a spawned hilemu supplies (this run "
+                          "used " + link + "); run it with --link pty or --link inproc, or drop "
+                          "that expectation for runs against a board";
+  Scenario checkable = scenario;
+  if (checkable.expect.final_pose) failures.push_back("the final_pose expectation" + why);
+  if (checkable.expect.odometry_error) failures.push_back("the odometry_error expectation" + why);
+  checkable.expect.final_pose.reset();
+  checkable.expect.odometry_error.reset();
+  for (std::size_t i = 0; i < checkable.mission.size(); ++i) {
+    std::vector<std::optional<WheelDirection>>& wheels = checkable.mission[i].expect.wheels;
+    bool any = false;
+    for (const auto& wheel : wheels) any = any || wheel.has_value();
+    if (any) {
+      failures.push_back("the wheels expectation of step " + std::to_string(i + 1) + " (line " +
+                         std::to_string(checkable.mission[i].line) + ")" + why);
+    }
+    wheels.assign(wheels.size(), std::nullopt);
+  }
+  return checkable;
 }
 
 }  // namespace hil::bench::scenario::detail

@@ -1,13 +1,14 @@
 #pragma once
-// Watches an in-process session tick by tick: tracks which mission step runs, integrates what
-// the wheels (ground truth) and the ports (wire commands) did per step, samples the trace at the
-// scenario's period, collects the wire traffic, the firmware flags and the odometry error.
+// Watches a run session tick by tick: tracks which mission step runs, integrates what the wheels
+// (ground truth) and the ports (wire commands) did per step, samples the trace at the scenario's
+// period, collects the wire traffic, the firmware flags and the odometry error. On a link without
+// ground truth the truth columns are NaN and the observation says there was none.
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "hil/bench/platform/inproc_session.hpp"
+#include "hil/bench/platform/run_session.hpp"
 #include "hil/bench/scenario/scenario.hpp"
 #include "hil/bench/trace/trace.hpp"
 #include "observation.hpp"
@@ -19,7 +20,7 @@ class Recorder {
   // Called when a mission step starts, with its name and the time since the mission started.
   using StepStarted = std::function<void(const std::string& name, std::uint64_t t_us)>;
 
-  Recorder(const Scenario& scenario, platform::InprocSession& session, StepStarted on_step);
+  Recorder(const Scenario& scenario, platform::RunSession& session, StepStarted on_step);
 
   // Right after session.start(): the start pose and the first step (or the rejection).
   void mission_started();
@@ -42,7 +43,7 @@ class Recorder {
   [[nodiscard]] trace::PoseWorld relative_truth() const;
 
   const Scenario& scenario_;
-  platform::InprocSession& session_;
+  platform::RunSession& session_;
   StepStarted on_step_;
   std::vector<std::uint8_t> ports_;  // robot motor ports, in the robot's wheel order
   std::uint64_t start_us_ = 0;       // emulator time at mission start
@@ -58,6 +59,11 @@ class Recorder {
   std::vector<trace::Sample> samples_;
   std::vector<trace::WireEvent> wire_;
 };
+
+// The scenario with every expectation that needs ground truth taken out, and for each one taken
+// out the failure a run without truth reports for it (`link`: the link it ran on).
+[[nodiscard]] Scenario without_truth_expectations(const Scenario& scenario, const std::string& link,
+                                                  std::vector<std::string>& failures);
 
 // The wire value of a stack command: duty counts, BEMF counts, or ticks to the position goal.
 [[nodiscard]] double wire_value(std::uint8_t port, const stack::MotorCommand& command,

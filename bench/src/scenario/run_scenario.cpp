@@ -1,13 +1,21 @@
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
-#include "emulator_applier.hpp"
 #include "firmware_flags.hpp"
 #include "hil/bench/faults/engine.hpp"
+#include "hil/bench/platform/inproc_run_session.hpp"
+#include "hil/bench/platform/session_factory.hpp"
+#include "hil/transport/link_spec.hpp"
 #include "hil/bench/scenario/runner.hpp"
 #include "hil/bench/trace/number_text.hpp"
+#include "hil/bench/trace/recording_check.hpp"
 #include "hil/stack/dsl.hpp"
 #include "hil/stack/frames.hpp"
+#include "inproc_link_faults.hpp"
+#include "link_recovery.hpp"
 #include "observation.hpp"
 #include "parse.hpp"
 #include "recorder.hpp"
@@ -17,7 +25,6 @@ namespace {
 
 using detail::RunObservation;
 
-// The link names `hilbench run --link` will take; only the first runs scenarios so far.
 constexpr const char* kInprocLink = "inproc";
 
 stack::Step mission_of(const Scenario& scenario) {
@@ -27,17 +34,16 @@ stack::Step mission_of(const Scenario& scenario) {
 }
 
 trace::TraceHeader header_of(const Scenario& scenario, std::uint64_t seed,
-                             const std::vector<std::uint8_t>& ports) {
+                             const std::vector<std::uint8_t>& ports, platform::RunSession& session) {
   trace::TraceHeader header;
   header.scenario = scenario.name;
   header.seed = seed;
-  header.link_spec = kInprocLink;
+  header.link_spec = session.link_spec();
   header.robot = scenario.robot_file;
   header.plant = scenario.plant_file;
   header.sample_period_us = scenario.sample_period_us;
-  header.wire_medium = scenario.firmware.link == emulator::firmware::LinkKind::kCan
-                           ? trace::WireMedium::kCan
-                           : trace::WireMedium::kSerial;
+  header.wire_medium = session.medium() == transport::Medium::kCanFrames ? trace::WireMedium::kCan
+                                                                        : trace::WireMedium::kSerial;
   header.wheel_names = detail::wheel_names(scenario.plant.chassis.kind);
   header.ports = ports;
   return header;
@@ -108,15 +114,23 @@ trace::StepResult step_record(const MissionStep& step, const detail::StepObserva
 }
 
 trace::Trace assemble(const Scenario& scenario, std::uint64_t seed, detail::Recorder& recorder,
-                      std::vector<trace::FaultEvent> faults, std::uint8_t final_flags) {
-  const RunObservation& run = recorder.observation();
+                      std::vector<trace::FaultEvent> faults, std::uint8_t final_flags,
+                      const detail::LinkRecovery& recovery, platform::RunSession& session) {
+  RunObservation run = recorder.observation();
+  run.firmware_flags_seen |= recovery.firmware_flags;
   trace::Trace trace;
-  trace.header = header_of(scenario, seed, recorder.ports());
+  trace.header = header_of(scenario, seed, recorder.ports(), session);
   trace.samples = std::move(recorder.samples());
   trace.wire_events = std::move(recorder.wire_events());
   trace.faults = std::move(faults);
   std::vector<std::vector<std::string>> step_failures;
-  trace.verdict.failures = detail::check_expectations(scenario, run, step_failures);
+  std::vector<std::string> failures;
+  if (std::string broken = session.failure(); !broken.empty()) failures.push_back(broken);
+  const Scenario checked =
+      run.has_truth ? scenario : detail::without_truth_expectations(scenario, session.link_spec(), failures);
+  trace.verdict.failures = detail::check_expectations(checked, run, step_failures);
+  trace.verdict.failures.insert(trace.verdict.failures.begin(), failures.begin(), failures.end());
+  trace::append_recording_failures(checked, trace);
   trace.verdict.passed = trace.verdict.failures.empty();
   for (std::size_t i = 0; i < scenario.mission.size(); ++i) {
     trace.steps.push_back(step_record(scenario.mission[i], run.steps[i], step_failures[i]));
@@ -127,20 +141,59 @@ trace::Trace assemble(const Scenario& scenario, std::uint64_t seed, detail::Reco
   return trace;
 }
 
+// A link without a way to the plant (a board or a hilemu the bench did not spawn) cannot play
+// plant or firmware faults: they need nothing applied, and the run refuses them up front.
+class NoPlantApplier final : public faults::FaultApplier {
+ public:
+  void apply(const faults::PlantFaultState&) override {}
+  void apply(const faults::FirmwareFaultState&) override {}
+};
+
+std::optional<std::string> plant_faults_without_plant(const Scenario& scenario, const std::string& link) {
+  for (std::size_t i = 0; i < scenario.faults.size(); ++i) {
+    if (std::holds_alternative<faults::LinkFault>(scenario.faults[i].spec)) continue;
+    return "fault " + std::to_string(i + 1) + " (" +
+           std::string(faults::fault_kind_name(scenario.faults[i].spec)) +
+           ") needs the emulator's plant or firmware, which only the in-process link and a "
+           "spawned hilemu reach (this run uses " + link + "); use --link pty or --link inproc";
+  }
+  return std::nullopt;
+}
+
+// The scenario's map file as the loader resolved it, for a spawned hilemu; empty: the plant
+// file's own map. (The loaded scenario keeps the map, not its file.)
+std::string map_file_of(const Scenario& scenario) {
+  const YAML::Node root = YAML::LoadFile(scenario.file);
+  if (!root["map"]) return {};
+  return (std::filesystem::path(scenario.file).parent_path() / root["map"].as<std::string>())
+      .lexically_normal()
+      .string();
+}
+
+transport::Result<std::unique_ptr<platform::RunSession>> open_session(
+    const Scenario& scenario, const std::string& link, const platform::InprocSessionConfig& config) {
+  if (link == kInprocLink) return std::unique_ptr<platform::RunSession>(
+      std::make_unique<platform::InprocRunSession>(config));
+  platform::SessionRequest request;
+  request.link_spec = link;
+  request.emulator = config;
+  request.plant_file = scenario.plant.source;
+  request.map_file = map_file_of(scenario);
+  auto opened = platform::open_realtime_session(request);
+  if (!opened) return opened.error();
+  return std::unique_ptr<platform::RunSession>(std::move(opened).value());
+}
+
 }  // namespace
 
 std::optional<std::string> link_support_error(const std::string& link) {
-  if (link == kInprocLink) return std::nullopt;
-  return "link '" + link +
-         "' is not yet supported by `hilbench run`; only the in-process link runs scenarios so "
-         "far: use --link inproc (or remove the scenario's link key)";
+  auto spec = transport::parse_link_spec(link);
+  if (!spec) return spec.error().message;
+  return std::nullopt;
 }
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (auto problem = link_support_error(options.link.value_or(scenario.link))) {
-    return RunError{scenario.file + ": " + *problem};
-  }
-  if (auto problem = detail::unsupported_in_process(scenario.faults)) {
     return RunError{scenario.file + ": " + *problem};
   }
   const std::uint64_t seed = options.seed.value_or(scenario.seed);
@@ -150,9 +203,13 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   config.robot = scenario.robot;
   config.seed = seed;
   config.log_wire = true;
-  std::optional<platform::InprocSession> session;
+  if (detail::has_link_faults(scenario.faults)) config.link_faults = faults::CanBusConfig{};
+  const std::string link = options.link.value_or(scenario.link);
+  std::unique_ptr<platform::RunSession> session;
   try {
-    session.emplace(config);
+    auto opened = open_session(scenario, link, config);
+    if (!opened) return RunError{scenario.file + ": " + opened.error().message};
+    session = std::move(opened).value();
   } catch (const std::invalid_argument& e) {
     return RunError{scenario.file + ": the robot cannot be driven: " + e.what() +
                     "; fix the robot file"};
@@ -169,27 +226,42 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
     failed.connect_error = connected.error;
     std::vector<std::vector<std::string>> unused;
     trace::Trace trace;
-    trace.header = header_of(scenario, seed, recorder.ports());
+    trace.header = header_of(scenario, seed, recorder.ports(), *session);
     trace.verdict.failures = detail::check_expectations(scenario, failed, unused);
     return trace;
   }
-  detail::EmulatorFaultApplier applier(session->emulator(), scenario.noise_scale);
-  engine.emplace(scenario.faults, seed, applier, faults::FaultLinks{});
+  std::unique_ptr<faults::FaultApplier> applier = session->fault_applier(scenario.noise_scale);
+  if (!applier) {
+    if (auto problem = plant_faults_without_plant(scenario, link)) {
+      return RunError{scenario.file + ": " + *problem};
+    }
+    applier = std::make_unique<NoPlantApplier>();
+  }
+  // The mission starts now: run time 0 of the fault timeline.
+  detail::EngineLinks engine_links(session->link_faults(), session->now_us());
+  engine.emplace(scenario.faults, seed, *applier, engine_links.links());
 
   session->start(mission_of(scenario));
   recorder.mission_started();
   const auto max_us = static_cast<std::uint64_t>(std::llround(scenario.max_duration_s * 1e6));
+  const auto play_faults = [&](std::uint64_t t_us) { intervals.add(engine->advance_to(t_us)); };
   while (session->runner().state().run == stack::RunState::running &&
          recorder.mission_time_us() < max_us) {
-    intervals.add(engine->advance_to(recorder.mission_time_us()));
+    play_faults(recorder.mission_time_us());
     session->tick();
     recorder.after_tick();
   }
   const bool timed_out = session->runner().state().run == stack::RunState::running;
-  intervals.add(engine->finish(recorder.mission_time_us()));
   recorder.finish(timed_out);
+  const detail::LinkRecovery recovery =
+      detail::link_was_lost(recorder.observation())
+          ? detail::await_link_recovery(
+                *session, [&] { return recorder.mission_time_us(); }, play_faults, max_us)
+          : detail::LinkRecovery{};
+  intervals.add(engine->finish(recorder.mission_time_us()));
   const auto& status = session->platform().telemetry().status;
-  return assemble(scenario, seed, recorder, intervals.take(), status ? status->flags : 0);
+  return assemble(scenario, seed, recorder, intervals.take(), status ? status->flags : 0, recovery,
+                  *session);
 }
 
 }  // namespace hil::bench::scenario

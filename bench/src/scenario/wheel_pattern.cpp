@@ -146,4 +146,28 @@ std::vector<std::string> explain_commands(std::span<const std::optional<CommandS
   return explain(optional_signs(expected), plain_signs(observed), words);
 }
 
+std::optional<std::string> explain_polarity(std::span<const WheelDirection> wheels,
+                                            std::span<const CommandSign> commands,
+                                            std::span<const stack::MotorCalibration> motors,
+                                            std::span<const std::string> wheel_names) {
+  std::optional<std::size_t> against;
+  for (std::size_t i = 0; i < wheels.size() && i < motors.size(); ++i) {
+    const stack::MotorCalibration& motor = motors[i];
+    if (motor.port >= commands.size()) continue;
+    const int command = sign_of(commands[motor.port]) * (motor.inverted ? -1 : 1);
+    if (command == 0 || sign_of(wheels[i]) != -command) continue;
+    if (against) return std::nullopt;
+    against = i;
+  }
+  if (!against) return std::nullopt;
+  const stack::MotorCalibration& motor = motors[*against];
+  std::string name = wheel_names[*against];
+  std::replace(name.begin(), name.end(), '_', '-');
+  return name + " turned " + to_string(wheels[*against]) + " while port " +
+         std::to_string(motor.port) + " was commanded " + to_string(commands[motor.port]) +
+         (motor.inverted ? " (declared inverted)" : "") + " to turn it " +
+         (sign_of(wheels[*against]) > 0 ? "backward" : "forward") +
+         ": that motor runs reversed; check its polarity or its 'inverted' flag in the robot file";
+}
+
 }  // namespace hil::bench::scenario

@@ -71,9 +71,18 @@ void FirmwareCore::advance_uptime(std::uint32_t now_us) {
 
 void FirmwareCore::check_watchdog(std::uint32_t now_us) {
   if (watchdog_.check_trip(now_us)) {
-    motors_.coast_all();
-    watchdog_fault_ = true;
+    on_watchdog_trip();
   }
+}
+
+void FirmwareCore::trip_link_watchdog() {
+  watchdog_.trip();
+  on_watchdog_trip();
+}
+
+void FirmwareCore::on_watchdog_trip() {
+  motors_.coast_all();
+  watchdog_fault_ = true;
 }
 
 void FirmwareCore::poll_imu(std::uint32_t now_us) {

@@ -52,7 +52,11 @@ double DriveUnit::average_current(double dt_s, double supply_v) {
       return (i_inf * t_zero_s + tau * i0) / dt_s;
     }
   }
-  const double decay = std::exp(-dt_s / tau);
+  if (dt_s != decay_dt_s_) {
+    decay_dt_s_ = dt_s;
+    decay_ = std::exp(-dt_s / tau);
+  }
+  const double decay = decay_;
   current_a_ = i_inf + (i0 - i_inf) * decay;
   return i_inf + (i0 - i_inf) * tau * (1.0 - decay) / dt_s;
 }

@@ -73,6 +73,11 @@ class DriveUnit {
   double torque_nm_per_a_ = 0.0;        // wheel side: kt * gear ratio
   double inertia_kg_m2_ = 0.0;          // wheel side: rotor * ratio^2 + wheel
   double tau_electrical_s_ = 0.0;
+  // exp(-dt/tau) for the last step length: the plant steps in segments of a few fixed lengths,
+  // and the exponential was a fifth of the in-process loop's time (callgrind). Same value, so
+  // traces do not change.
+  double decay_dt_s_ = -1.0;
+  double decay_ = 0.0;
 
   firmware::BridgeState state_ = firmware::BridgeState::kCoast;
   double duty_fraction_ = 0.0;

@@ -41,6 +41,17 @@ class Emulator {
 
   // Power-on reset of the firmware (fault injection); the plant keeps moving.
   void reset_firmware() { core_.reset(); }
+  // Holds the MCU in reset (fault injection): while held it runs nothing, sends nothing and
+  // loses what the host sends, and its H-bridge pins float, so every motor coasts. Released,
+  // it boots as after a power-on reset (the host must handshake again).
+  void set_held_in_reset(bool held);
+  bool held_in_reset() const { return held_in_reset_; }
+  // Trips the firmware's link watchdog now and keeps the host silent while `tripped` (fault
+  // injection): the motors coast and the link-watchdog flag is raised, telemetry goes on,
+  // and what the host sends is lost until the trip is released; then the next heartbeat or
+  // command ends the trip as after a real silence.
+  void set_link_watchdog_tripped(bool tripped);
+  bool link_watchdog_forced() const { return watchdog_forced_; }
 
   // Hash over the plant's state, the firmware's control state and every byte or frame the
   // firmware has sent: equal hashes mean equal runs.
@@ -76,9 +87,14 @@ class Emulator {
     std::uint64_t sent_hash = 14695981039346656037ULL;  // FNV-1a over everything sent
   };
 
+  // While held in reset or with the watchdog forced, nothing the host sends arrives.
+  bool host_input_lost() const { return held_in_reset_ || watchdog_forced_; }
+
   Plant plant_;
   Board board_;
   firmware::FirmwareCore core_;
+  bool held_in_reset_ = false;
+  bool watchdog_forced_ = false;
 };
 
 }  // namespace hil::emulator

@@ -29,3 +29,25 @@ hil_add_gtest(hil_bench_report_browser_tests LABELS integration
     png_image.cpp
   LIBS hil::bench ZLIB::ZLIB)
 target_compile_definitions(hil_bench_report_browser_tests PRIVATE HIL_CHROMIUM="${HIL_CHROMIUM}")
+
+# Fixture recordings, the scenario key `compare` and replays: they run bundled scenarios in
+# process (a few seconds in all).
+hil_add_gtest(hil_bench_recording_tests LABELS unit
+  SOURCES
+    fixture_recording_test.cpp
+    recording_check_test.cpp
+    replay_test.cpp
+  LIBS hil::bench)
+
+# `hilbench record` and `hilbench replay` as a user runs them: they run the built binary.
+hil_add_gtest(hil_bench_record_cli_tests LABELS unit
+  SOURCES record_replay_cli_test.cpp
+  LIBS hil::bench)
+target_compile_definitions(hil_bench_record_cli_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
+add_dependencies(hil_bench_record_cli_tests hilbench)
+
+# candump -L logs read back into wire events (the bench's own and one can-utils wrote); one
+# case runs the bundled in-process CAN scenario.
+hil_add_gtest(hil_bench_candump_log_tests LABELS unit
+  SOURCES candump_wire_log_test.cpp
+  LIBS hil::bench)

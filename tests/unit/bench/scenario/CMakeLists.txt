@@ -5,7 +5,9 @@ hil_add_gtest(hil_bench_scenario_tests
   LABELS unit
   SOURCES
     doc_keys_test.cpp
+    polarity_test.cpp
     run_command_test.cpp
+    link_faults_runner_test.cpp
     runner_test.cpp
     scenario_file_test.cpp
     suite_test.cpp

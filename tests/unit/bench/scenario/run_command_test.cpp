@@ -81,9 +81,14 @@ TEST(RunCommand, BadScenarioFileExitsTwoWithFileLine) {
 TEST(RunCommand, UsageErrorsExitTwo) {
   EXPECT_EQ(run({"/nonexistent"}).exit_code, kExitBadInput);
   EXPECT_EQ(run({test::fixture_dir(), "--shard", "4/3"}).exit_code, kExitBadInput);
-  const Outcome can = run({test::fixture_dir() + "/wheel_order/mecanum_forward.yaml", "--link", "can:vcan0"});
+  const std::string scenario = test::fixture_dir() + "/wheel_order/mecanum_forward.yaml";
+  const Outcome bogus = run({scenario, "--link", "bogus:x"});
+  EXPECT_EQ(bogus.exit_code, kExitBadInput);
+  EXPECT_THAT(bogus.err, HasSubstr("unknown link kind 'bogus'"));
+  // Every spawned hilemu is node 1 on the one bus: parallel CAN runs would drive each other.
+  const Outcome can = run({scenario, "--link", "can:vcan0", "-j", "2"});
   EXPECT_EQ(can.exit_code, kExitBadInput);
-  EXPECT_THAT(can.err, HasSubstr("not yet supported"));
+  EXPECT_THAT(can.err, HasSubstr("use -j 1"));
 }
 
 TEST(RunCommand, SameSeedWritesIdenticalTraceFilesAlsoInParallel) {

@@ -121,19 +121,15 @@ TEST(ScenarioRunner, CanFirmwareLinkRecordsFramesForACandumpLog) {
   EXPECT_THAT(files.value().back().bytes, HasSubstr(") can0 "));
 }
 
-TEST(ScenarioRunner, OtherLinksAreNotYetSupported) {
-  const RunResult result = run_scenario(bundled("wheel_order/mecanum_forward"),
-                                        RunOptions{std::nullopt, std::string("can:vcan0")});
-  ASSERT_FALSE(result.ok());
-  EXPECT_THAT(result.error().message, HasSubstr("link 'can:vcan0' is not yet supported"));
-}
-
-TEST(ScenarioRunner, LinkFaultsInProcessAreAConfigurationError) {
-  const std::string text = test::replaced(test::kValidMecanum, "mission:",
-                                          "faults:\n  - {kind: drop_frames, probability: 0.1}\nmission:");
-  const RunResult result = run_scenario(test::parse(text).scenario);
-  ASSERT_FALSE(result.ok());
-  EXPECT_THAT(result.error().message, HasSubstr("link faults are not yet supported on the in-process link"));
+TEST(ScenarioRunner, ALinkThatDoesNotParseOrOpenIsARunErrorSayingWhich) {
+  const RunResult bogus = run_scenario(bundled("wheel_order/mecanum_forward"),
+                                       RunOptions{std::nullopt, std::string("bogus")});
+  ASSERT_FALSE(bogus.ok());
+  EXPECT_THAT(bogus.error().message, HasSubstr("link 'bogus'"));
+  const RunResult missing = run_scenario(bundled("wheel_order/mecanum_forward"),
+                                         RunOptions{std::nullopt, std::string("pty:/nonexistent/pty")});
+  ASSERT_FALSE(missing.ok());
+  EXPECT_THAT(missing.error().message, HasSubstr("/nonexistent/pty"));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "hil/emulator/firmware/hardware.hpp"
+#include "hil/emulator/plant/faults.hpp"
 
 namespace hil::bench::faults {
 
@@ -47,5 +48,9 @@ class FaultApplier {
   virtual void apply(const PlantFaultState& state) = 0;
   virtual void apply(const FirmwareFaultState& state) = 0;
 };
+
+// The emulator's plant knobs for `state`, the same in process and for a spawned hilemu;
+// `noise_scale` is the scenario's emulator.noise_scale, applied under every noise_scale fault.
+[[nodiscard]] emulator::plant::PlantFaults plant_knobs(const PlantFaultState& state, double noise_scale);
 
 }  // namespace hil::bench::faults

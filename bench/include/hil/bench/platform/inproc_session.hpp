@@ -7,8 +7,10 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "hil/bench/faults/faulty_endpoint.hpp"
 #include "hil/bench/platform/clock.hpp"
 #include "hil/bench/platform/emulator_endpoint.hpp"
 #include "hil/bench/platform/message_link.hpp"
@@ -29,10 +31,17 @@ struct InprocSessionConfig {
   // The firmware answers Hello within one service event (at most 1.25 ms); a second leaves
   // room for a fault timeline that starts with a noisy link.
   std::uint64_t connect_timeout_us = 1'000'000;
-  bool log_wire = false;  // keep every byte or frame for traces and determinism checks
-  // Optional: a decorator between the emulator's endpoint and the platform (link fault
-  // injection, taps). It gets the emulator's endpoint; the session owns what it returns and
-  // destroys it before that endpoint.
+  // Keep every byte or frame for traces and determinism checks. The log is taken at the
+  // emulator's end: with link faults, host to firmware as the firmware received it and
+  // firmware to host as the firmware sent it.
+  bool log_wire = false;
+  // Link fault channels (faults::FaultyEndpoint) between the emulator's endpoint and the
+  // platform, on the simulated clock; the CAN bus model is used when the firmware speaks CAN.
+  // Without, bytes and frames pass untouched and nothing is added to the run.
+  std::optional<faults::CanBusConfig> link_faults;
+  // Optional: a decorator between the link (the fault channels if any, else the emulator's
+  // endpoint) and the platform, for taps and test filters. The session owns what it returns and
+  // destroys it before the endpoint it was given.
   std::function<std::unique_ptr<transport::Endpoint>(transport::Endpoint&)> wrap_endpoint;
 };
 
@@ -74,13 +83,18 @@ class InprocSession {
   [[nodiscard]] ProtocolPlatform& platform() { return *platform_; }
   [[nodiscard]] const stack::Runner& runner() const { return *runner_; }
   [[nodiscard]] const EmulatorEndpoint& endpoint() const { return *endpoint_; }
+  // The link fault channels, when the configuration asked for them.
+  [[nodiscard]] faults::FaultyEndpoint* link_faults() { return faulty_; }
   [[nodiscard]] std::uint64_t control_period_us() const { return period_us_; }
 
  private:
   void step_link();
 
   std::unique_ptr<emulator::Emulator> emulator_;
-  std::unique_ptr<EmulatorEndpoint> endpoint_;
+  // The emulator's endpoint, owned here or, with link faults, by the fault channels.
+  EmulatorEndpoint* endpoint_;
+  std::unique_ptr<transport::Endpoint> link_endpoint_;  // the emulator's or the fault channels
+  faults::FaultyEndpoint* faulty_ = nullptr;
   std::unique_ptr<transport::Endpoint> wrapped_;  // the decorator, when one was configured
   std::unique_ptr<MessageLink> link_;
   std::unique_ptr<EmulatorLinkClock> clock_;

@@ -1,7 +1,7 @@
 #pragma once
-// The candump -L writer the trace files need for CAN links, adapted from transport's codec (the
-// trace layer does not depend on transport/). Reading a CAN wire log back is not provided yet:
-// candump -L lines carry no direction, which the trace model needs.
+// The candump -L writer and reader the trace files need for CAN links: the writer adapts
+// transport's codec, the reader is trace's parse_candump_wire_log (which recovers each frame's
+// direction from its identifier).
 #include "hil/bench/trace/trace_files.hpp"
 
 namespace hil::bench::scenario {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hil/bench/faults/timeline.hpp"
+#include "hil/bench/trace/sample_columns.hpp"
 #include "hil/emulator/firmware/firmware_config.hpp"
 #include "hil/emulator/plant.hpp"
 #include "hil/stack/robot_config.hpp"
@@ -67,6 +68,21 @@ struct LinkStatisticBound {
   Bounds bounds;
 };
 
+// One `compare.bands` entry: every samples.csv column of `field` (one per wheel or port for the
+// per-wheel and per-port fields) must stay within +- tolerance, in the column's unit.
+struct CompareBand {
+  trace::SampleField field = trace::SampleField::kTruthX;
+  double tolerance = 0.0;
+};
+
+// `compare`: the run against a fixture recording (a trace directory), loaded when the run ends.
+struct RecordingComparison {
+  std::string recording;       // as the scenario writes it, for messages
+  std::string recording_path;  // resolved against the scenario file's folder
+  std::vector<CompareBand> bands;
+  std::uint64_t time_shift_us = 0;
+};
+
 struct Expectations {
   std::optional<bool> mission_succeeds;
   std::optional<PoseExpectation> final_pose;
@@ -76,6 +92,7 @@ struct Expectations {
   std::vector<std::string> firmware_flags_set;    // FirmwareStatus flag names, seen at least once
   std::vector<std::string> firmware_flags_clear;  // never seen
   std::optional<std::string> rejection_contains;
+  std::optional<RecordingComparison> compare;
 };
 
 struct Scenario {

@@ -31,4 +31,13 @@ inline constexpr double kStillFraction = 0.2;
 [[nodiscard]] std::vector<std::string> explain_commands(
     std::span<const std::optional<CommandSign>> expected, std::span<const CommandSign> observed);
 
+// The one wheel that turned against its own port's command (through the robot file's port and
+// `inverted` flag): its motor is reversed but not declared. This holds whatever the stack did to
+// fight the fault, where the pattern against the expectation may point at the wrong wheel.
+// Nothing when no wheel or several do (several: ports are swapped, explain_wheels says which).
+// `wheels` in the plant's wheel order, which is the robot's; `commands` per port.
+[[nodiscard]] std::optional<std::string> explain_polarity(
+    std::span<const WheelDirection> wheels, std::span<const CommandSign> commands,
+    std::span<const stack::MotorCalibration> motors, std::span<const std::string> wheel_names);
+
 }  // namespace hil::bench::scenario

@@ -4,8 +4,9 @@
 // and FNV-1a hashes and the trace hash over all of them. A fixture recording is such a directory.
 //
 // The CAN wire log is the candump -L format, whose reader and writer live in transport/
-// (hil/transport/candump_log.hpp). This layer does not depend on transport/, so the caller passes
-// that codec in as a CandumpCodec; the bench's runner adapts transport's functions to it.
+// (hil/transport/candump_log.hpp). The trace writer takes that codec as a CandumpCodec, so these
+// files stay testable without it; the bench's runner adapts transport's functions to it
+// (scenario/candump_codec.hpp, reading through trace/candump_wire_log.hpp).
 #include <cstdint>
 #include <filesystem>
 #include <functional>

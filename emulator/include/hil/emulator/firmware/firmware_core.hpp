@@ -35,6 +35,8 @@ class FirmwareCore final : private RecordReceiver {
 
   // Power-on reset: everything the firmware keeps in RAM is lost (used for fault injection).
   void reset();
+  // Trips the link watchdog now, as a silence past its timeout would (fault injection).
+  void trip_link_watchdog();
   std::uint32_t next_event_us() const;
   void service();
 
@@ -56,6 +58,7 @@ class FirmwareCore final : private RecordReceiver {
   void refuse(std::uint8_t id, std::uint8_t sequence, hil::protocol::Error error);
   void advance_uptime(std::uint32_t now_us);
   void check_watchdog(std::uint32_t now_us);
+  void on_watchdog_trip();
   void poll_imu(std::uint32_t now_us);
   void send_telemetry(std::uint32_t now_us);
   void send_status();

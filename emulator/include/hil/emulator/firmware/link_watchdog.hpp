@@ -23,6 +23,8 @@ class LinkWatchdog {
   void disarm();
   // True exactly once per silence: when the deadline has passed on an armed, untripped watchdog.
   bool check_trip(std::uint32_t now_us);
+  // Trips at once, armed or not (fault injection); the next feed ends it.
+  void trip() { tripped_ = true; }
 
   bool armed() const { return armed_; }
   bool tripped() const { return tripped_; }

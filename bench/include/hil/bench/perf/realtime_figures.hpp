@@ -1,0 +1,45 @@
+#pragma once
+// Figures that need a real link and a real clock: the round trip of a command over a pty to a
+// spawned hilemu and back, and the period jitter of the stack's 100 Hz control loop in a real-
+// time run against it. Both spawn hilemu (HilemuProcess) with the scenario's plant file.
+#include <filesystem>
+#include <string>
+
+#include "hil/bench/perf/spread.hpp"
+#include "hil/bench/scenario/scenario.hpp"
+
+namespace hil::bench::perf {
+
+struct RoundTrip {
+  std::string error;     // why it could not be measured (hilemu missing, link failed); else empty
+  std::string link;      // what was measured on, e.g. "pty /dev/pts/7"
+  Spread round_trip_ms;  // command written -> its answer read
+  std::size_t lost = 0;  // commands without an answer within the bound
+};
+
+// `samples` times: PositionReset written (the firmware answers it with Ack{Ok} as soon as it has
+// read it) and the matching Ack read back. `hilemu` empty: found as HilemuProcess finds it.
+[[nodiscard]] RoundTrip measure_pty_round_trip(const scenario::Scenario& scenario,
+                                               const std::filesystem::path& hilemu,
+                                               std::size_t samples);
+
+// The same over a SocketCAN interface hilemu serves, when the interface exists and is up.
+[[nodiscard]] RoundTrip measure_can_round_trip(const scenario::Scenario& scenario,
+                                               const std::filesystem::path& hilemu,
+                                               const std::string& interface, std::size_t samples);
+
+struct ControlJitter {
+  std::string error;
+  double control_period_ms = 0.0;
+  Spread period_ms;  // wall time between the starts of consecutive ticks
+  Spread jitter_ms;  // |period - control period|
+  std::string mission_end;  // how the mission ended ("completed", "timeout", ...)
+};
+
+// Runs the scenario's mission in real time over a pty against a spawned hilemu, for at most
+// max_s seconds, and takes the tick periods of the real-time session.
+[[nodiscard]] ControlJitter measure_control_jitter(const scenario::Scenario& scenario,
+                                                   const std::filesystem::path& hilemu,
+                                                   double max_s);
+
+}  // namespace hil::bench::perf

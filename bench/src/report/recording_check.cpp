@@ -1,0 +1,84 @@
+#include "hil/bench/trace/recording_check.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "hil/bench/scenario/candump_codec.hpp"
+#include "hil/bench/trace/number_text.hpp"
+#include "hil/bench/trace/sample_columns.hpp"
+#include "hil/bench/trace/trace_files.hpp"
+
+namespace hil::bench::trace {
+
+namespace {
+
+// Three significant digits: enough to see how far out a signal went.
+std::string significant(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
+std::string excess_text(const BandViolation& violation) {
+  if (std::isnan(violation.value)) return " (the run has no value there)";
+  const double excess = violation.value > violation.upper ? violation.value - violation.upper
+                                                          : violation.lower - violation.value;
+  return " (by " + significant(excess) + ")";
+}
+
+}  // namespace
+
+ComparisonSpec comparison_spec(const scenario::RecordingComparison& compare,
+                               const TraceHeader& header) {
+  ComparisonSpec spec;
+  spec.time_shift_tolerance_us = compare.time_shift_us;
+  for (const scenario::CompareBand& band : compare.bands) {
+    for (const SampleColumn& column : sample_columns(header)) {
+      if (column.field == band.field) spec.bands.push_back({column.name, band.tolerance});
+    }
+  }
+  return spec;
+}
+
+std::vector<std::string> band_failures(const Trace& run, const Trace& recording,
+                                       const ComparisonSpec& spec) {
+  std::vector<std::string> out;
+  bool duration_reported = false;
+  for (const SignalBand& band : spec.bands) {
+    ComparisonSpec one = spec;
+    one.bands = {band};
+    auto outcome = compare_to_recording(run, recording, one);
+    if (!outcome.ok()) {
+      out.push_back(outcome.error().message);
+      continue;
+    }
+    const std::optional<BandViolation>& violation = outcome->first_violation;
+    if (!violation) continue;
+    const bool duration = violation->signal == kDurationSignal;
+    if (duration && duration_reported) continue;
+    duration_reported = duration_reported || duration;
+    out.push_back(describe(*violation) + excess_text(*violation));
+  }
+  return out;
+}
+
+void append_recording_failures(const scenario::Scenario& scenario, Trace& run) {
+  if (!scenario.expect.compare) return;
+  const scenario::RecordingComparison& compare = *scenario.expect.compare;
+  const std::string prefix = "compare with " + compare.recording + ": ";
+  auto recording = read_trace_directory(compare.recording_path, scenario::candump_codec());
+  if (!recording.ok()) {
+    run.verdict.failures.push_back(prefix +
+                                   "the recording cannot be read: " + recording.error().message +
+                                   "; record it with `hilbench record " + scenario.file +
+                                   " --out " + compare.recording_path + "`");
+    return;
+  }
+  const ComparisonSpec spec = comparison_spec(compare, recording->header);
+  for (const std::string& failure : band_failures(run, *recording, spec)) {
+    run.verdict.failures.push_back(prefix + failure);
+  }
+}
+
+}  // namespace hil::bench::trace

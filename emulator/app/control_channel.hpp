@@ -1,0 +1,49 @@
+#pragma once
+// hilemu's control channel (`--control stdio`, docs/hilemu-control.md): a side channel to the
+// process that spawned it, separate from the robot link. JSON lines: hilemu writes ground-truth
+// records to stdout at a fixed period of simulated time; it reads plant-fault states and
+// firmware resets from stdin. Neither direction ever blocks the real-time loop: a truth record
+// the reader has no room for is dropped and counted, input is read as far as it has arrived.
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "hil/emulator/emulator.hpp"
+
+namespace hil::emulator::app {
+
+class ControlChannel {
+ public:
+  // Reads records from in_fd and writes to out_fd, both switched to non-blocking.
+  ControlChannel(int in_fd, int out_fd, std::uint64_t truth_period_us);
+
+  // Applies every complete record that has arrived. False once the controller closed its end
+  // (stdin at end of file): nobody is left to use the emulator.
+  bool receive(Emulator& emulator);
+
+  // Simulated time of the next truth record; the loop advances the emulator to it exactly.
+  [[nodiscard]] std::uint64_t next_truth_us() const { return next_truth_us_; }
+  // Writes the record for the emulator's present and schedules the next one.
+  void send_truth(const Emulator& emulator);
+
+  [[nodiscard]] std::uint64_t dropped_records() const { return dropped_; }
+  [[nodiscard]] std::uint64_t rejected_records() const { return rejected_; }
+
+  // One input record applied to the emulator; empty on success, else what was wrong with it.
+  [[nodiscard]] static std::string apply_record(std::string_view line, Emulator& emulator);
+  // The truth record of the emulator's present, without the newline.
+  [[nodiscard]] static std::string truth_record(const Emulator& emulator);
+
+ private:
+  void write_line(const std::string& line);
+
+  int in_fd_;
+  int out_fd_;
+  std::uint64_t truth_period_us_;
+  std::uint64_t next_truth_us_ = 0;
+  std::string pending_input_;
+  std::uint64_t dropped_ = 0;
+  std::uint64_t rejected_ = 0;
+};
+
+}  // namespace hil::emulator::app

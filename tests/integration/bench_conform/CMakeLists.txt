@@ -1,0 +1,26 @@
+# The bench starting hilemu as a process (HilemuProcess), and `hilbench conform` run as users run
+# it: the executable, over a pty it spawns hilemu on (label integration) and over vcan (label
+# vcan, run through ci/vcan-uml).
+hil_add_gtest(hil_bench_hilemu_process_tests LABELS integration
+  SOURCES hilemu_process_test.cpp
+  LIBS hil::bench)
+add_dependencies(hil_bench_hilemu_process_tests hilemu)
+
+hil_add_gtest(hil_bench_conform_cli_tests LABELS integration
+  SOURCES conform_pty_test.cpp
+  LIBS hil::bench)
+target_compile_definitions(hil_bench_conform_cli_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
+add_dependencies(hil_bench_conform_cli_tests hilbench hilemu)
+
+# Need vcan0 up, so only the `vcan` label (ci/vcan-uml). Each puts a hilemu on vcan0, which
+# floods the bus with telemetry: they run alone, like tests/integration/hilemu's.
+hil_add_gtest(hil_bench_vcan_tests LABELS vcan
+  SOURCES conform_vcan_test.cpp canplayer_hilemu_test.cpp
+  LIBS hil::bench)
+target_compile_definitions(hil_bench_vcan_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
+add_dependencies(hil_bench_vcan_tests hilbench hilemu)
+set(bench_vcan_serial_script ${CMAKE_CURRENT_BINARY_DIR}/hil_bench_vcan_tests_serial.cmake)
+file(WRITE ${bench_vcan_serial_script} "if(hil_bench_vcan_tests_TESTS)\n"
+  "  set_tests_properties(\${hil_bench_vcan_tests_TESTS} PROPERTIES RUN_SERIAL TRUE)\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${bench_vcan_serial_script})
