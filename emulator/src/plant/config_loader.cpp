@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 #include "hil/emulator/plant/config.hpp"
 #include "yaml_section.hpp"
@@ -292,8 +293,18 @@ PlantConfig load_plant_config(const std::string& path) {
   const std::string map_path = root.read_string("map", false);
   root.finish();
   if (!map_path.empty()) {
-    const std::filesystem::path map_file = std::filesystem::path(path).parent_path() / map_path;
-    config.map = load_map_config(map_file.lexically_normal().string());
+    const std::string map_file =
+        (std::filesystem::path(path).parent_path() / map_path).lexically_normal().string();
+    // A map that is not there is a mistake in this file: name the line that says `map`.
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(map_file, error)) {
+      const bool directory = std::filesystem::is_directory(map_file, error);
+      root.fail(root.node("map"),
+                "map '" + map_path + "' resolves to " + map_file + ", which " +
+                    (directory ? "is a directory, not a map file" : "is not a file that exists"),
+                "Give the map file's path, relative to this plant file");
+    }
+    config.map = load_map_config(map_file);
   }
   try {
     validate_plant_config(config);

@@ -95,12 +95,16 @@ TEST_F(PlantFileErrors, MapErrorsNameTheMapFile) {
   EXPECT_THAT(error, HasSubstr("plant_test_bad_map.yaml:2:5: walls[0] lacks the required key 'to_m'"));
 }
 
-TEST_F(PlantFileErrors, ADirectoryAsTheMapIsNamedAsOne) {
-  // Found by fuzzing the scenario loader: yaml-cpp threw out of its reader (and leaked) when
-  // handed a directory; the user needs to hear that the path names a directory.
-  const std::string error =
+TEST_F(PlantFileErrors, AMapThatIsNotAFileIsRefusedAtTheMapLine) {
+  // Found by fuzzing: yaml-cpp threw out of its reader (and leaked) when handed a directory,
+  // and a missing map was reported without the plant file's line that names it.
+  const std::string directory =
       load_error("chassis:\n  kind: mecanum\nmap: " + std::string(HIL_BINARY_DIR) + "\n");
-  EXPECT_THAT(error, HasSubstr("is a directory, not a YAML file"));
+  EXPECT_THAT(directory, HasSubstr(":3:6: map '"));
+  EXPECT_THAT(directory, HasSubstr("which is a directory, not a map file"));
+  const std::string missing = load_error("chassis:\n  kind: mecanum\nmap: ../ mmaps/arena.yaml\n");
+  EXPECT_THAT(missing, HasSubstr(":3:6: map '../ mmaps/arena.yaml' resolves to"));
+  EXPECT_THAT(missing, HasSubstr("which is not a file that exists"));
 }
 
 TEST(PlantConfigValidation, DefaultWiringDrivesEveryWheelOnce) {
