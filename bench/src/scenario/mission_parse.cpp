@@ -38,7 +38,7 @@ std::string single_kind(Fields& fields, const char* const (&kinds)[N], const cha
     std::string listed;
     for (const char* kind : kinds) listed += (listed.empty() ? "" : ", ") + std::string(kind);
     for (const auto& entry : fields.yaml()) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key = fields.key_text(entry.first);
       if (key != "expect" && key != "timeout") {
         fields.fail_at(entry.first.Mark(), "'" + key + "' is not a " + what + "; write one of " + listed);
       }

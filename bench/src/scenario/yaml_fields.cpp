@@ -256,7 +256,7 @@ std::string Fields::choice(const std::string& key, std::initializer_list<const c
 void Fields::finish() const {
   if (!node_.IsDefined() || !node_.IsMap()) return;
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = key_text(entry.first);
     if (used_.count(key) == 0) {
       throw ScenarioFileError(location(file_, entry.first.Mark()) + ": unknown key '" +
                               full(key) +
@@ -273,6 +273,13 @@ void Fields::fail(const std::string& key, const std::string& problem) const {
 
 void Fields::fail_at(const YAML::Mark& mark, const std::string& problem) const {
   throw ScenarioFileError(location(file_, mark) + ": " + problem);
+}
+
+std::string Fields::key_text(const YAML::Node& key) const {
+  if (!key.IsScalar()) {
+    fail_at(key.Mark(), "a key must be a plain name, not a list or a mapping");
+  }
+  return key.Scalar();
 }
 
 void Fields::fail_here(const std::string& problem) const {

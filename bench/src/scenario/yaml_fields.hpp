@@ -76,6 +76,9 @@ class Fields {
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
   [[noreturn]] void fail_here(const std::string& problem) const;
   [[noreturn]] void fail_at(const YAML::Mark& mark, const std::string& problem) const;
+  // The text of a key of this mapping; a key that is itself a list or a mapping (YAML's `? `
+  // form) is an error at that key.
+  [[nodiscard]] std::string key_text(const YAML::Node& key) const;
 
   [[nodiscard]] const YAML::Node& yaml() const { return node_; }
   [[nodiscard]] const std::string& file() const { return file_; }

@@ -59,6 +59,14 @@ TEST(ScenarioFile, TypoedNestedKeyNamesItsFullPath) {
   EXPECT_THAT(error, HasSubstr("unknown key 'mission[0].expect.reasn'"));
 }
 
+TEST(ScenarioFile, AKeyThatIsAMappingIsRefusedAtIt) {
+  // Found by fuzzing: YAML's "? key" form makes a mapping a key, and reading it as a name threw
+  // yaml-cpp's conversion error out of the loader.
+  const std::string error = load_error(replaced(kValidMecanum, "reason:", "? {a: 1}\n      : x\n      reason:"));
+  EXPECT_THAT(error, StartsWith("test.yaml:15:"));
+  EXPECT_THAT(error, HasSubstr("a key must be a plain name, not a list or a mapping"));
+}
+
 TEST(ScenarioFile, MissingUnitSaysWhichUnitsAreAccepted) {
   const std::string error = load_error(replaced(kValidMecanum, "max_duration: 10 s", "max_duration: 10"));
   EXPECT_THAT(error, StartsWith("test.yaml:11:15: max_duration: '10' has no unit"));
