@@ -14,8 +14,14 @@ function(hil_add_gtest name)
   # gtest_discover_tests flattens a list given as LABELS, so the labels are set by a script that
   # CTest runs after discovery, on the discovered test list (TEST_INCLUDE_FILES keeps the order).
   gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
+  # Every vcan test shares the one bus vcan0: a hilemu floods it with telemetry as board node 1
+  # and the transport tests read every frame, so two at once would see each other's traffic.
+  set(serial "")
+  if("vcan" IN_LIST ARG_LABELS)
+    set(serial " RUN_SERIAL TRUE")
+  endif()
   set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
-  file(WRITE ${label_script} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+  file(WRITE ${label_script} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\"${serial})\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()
 

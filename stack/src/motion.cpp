@@ -86,19 +86,24 @@ ChassisVelocity TranslationMotion::update(const MotionFeedback& feedback) {
 
   const double commanded_m_s =
       goal_.distance_m ? distance_.setpoint().velocity : ramp_.velocity();
-  const double measured_m_s = feedback.body_measured.vx_m_s * std::cos(goal_.direction_rad) +
-                              feedback.body_measured.vy_m_s * std::sin(goal_.direction_rad);
+  const double measured_m_s = along_direction(feedback.body_measured);
   const double error_m = goal_.distance_m ? *goal_.distance_m - progress_m : 0.0;
   const bool within = goal_.distance_m && std::abs(error_m) <= completion_.distance_tolerance_m &&
                       std::abs(measured_m_s) < completion_.velocity_tolerance_m_s;
 
-  status_.outcome = guard_.update(feedback.dt_s, within, commanded_m_s, measured_m_s,
+  // Stalls are judged on the observed speed: wheels slipping at a wall still turn.
+  status_.outcome = guard_.update(feedback.dt_s, within, commanded_m_s,
+                                  along_direction(feedback.body_observed),
                                   feedback.wheel_odometry_valid);
   status_.progress = progress_m;
   status_.error = error_m;
   status_.elapsed_s = guard_.elapsed_s();
   if (status_.outcome != MotionOutcome::running) return {};
   return {body.vx_m_s, body.vy_m_s, wz_rad_s};
+}
+
+double TranslationMotion::along_direction(const ChassisVelocity& body) const {
+  return body.vx_m_s * std::cos(goal_.direction_rad) + body.vy_m_s * std::sin(goal_.direction_rad);
 }
 
 double TranslationMotion::along_velocity(double progress_m, const MotionFeedback& feedback) {

@@ -40,6 +40,9 @@ void check_limits(const RobotConfig& config) {
   if (!(config.control_period_s > 0.0)) {
     throw std::invalid_argument("control period must be > 0");
   }
+  if (!(config.guards.stall_observer_time_constant_s > 0.0)) {
+    throw std::invalid_argument("guards: the stall observer time constant must be > 0");
+  }
 }
 
 }  // namespace
@@ -49,7 +52,8 @@ Runner::Runner(Platform& platform, RobotConfig config)
       config_(std::move(config)),
       kinematics_(config_.geometry),
       adapters_(make_adapters(config_, kinematics_.wheel_count())),
-      drive_(config_.drive) {
+      drive_(config_.drive),
+      observer_(config_.guards.stall_observer_time_constant_s) {
   check_limits(config_);
   for (const MotorAdapter& adapter : adapters_) {
     state_.motors.push_back({adapter.port(), 0.0, 0.0, 0.0, MotorCommand::coast(), 0});
@@ -58,6 +62,7 @@ Runner::Runner(Platform& platform, RobotConfig config)
 
 void Runner::start(const Step& mission) {
   odometry_.reset(platform_.imu().heading_rad);
+  observer_.reset(state_.measured, platform_.imu());
   drive_.reset();
   for (const MotorAdapter& adapter : adapters_) {
     platform_.set_bemf_offset(adapter.port(), adapter.calibration().bemf_offset_counts);
@@ -115,7 +120,7 @@ TickFeedback Runner::sense(double dt_s) {
   odometry_.update(body, imu.heading_rad, dt_s);
 
   fb.motion = {dt_s, odometry_.pose_world(), odometry_.heading_unwrapped_rad(), body,
-               !fb.speed_mode_active};
+               observer_.update(body, imu, dt_s), !fb.speed_mode_active};
   fb.path_length_m = odometry_.path_length_m();
   fb.rotation_rad = odometry_.rotation_rad();
 

@@ -49,6 +49,8 @@ const std::vector<MustFail>& must_fail_table() {
        {"back-left turned backward while port 2 was commanded positive", "that motor runs reversed"}},
       {"mecanum_wheel_radius_forward.yaml",
        {"by ground truth for", "the robot file's wheel_radius (37.5 mm) looks", "% too large"}},
+      {"mecanum_wheel_radius_there_and_back.yaml",
+       {"by ground truth for", "the robot file's wheel_radius (37.5 mm) looks", "% too large"}},
       {"mecanum_wheelbase_turn_left.yaml",
        {"the IMU", "the robot file's wheelbase + track_width (340.0 mm) looks", "% too small"}},
       {"differential_swapped_turn_left.yaml",

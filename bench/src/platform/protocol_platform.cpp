@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "hil/bench/platform/command_mapping.hpp"
+#include "hil/protocol/descriptor.hpp"
 #include "hil/protocol/units.hpp"
 #include "../overloaded.hpp"
 
@@ -61,7 +62,7 @@ void ProtocolPlatform::on_message(const Inbound& inbound) {
           [this](const proto::ImuAttitude& m) { on_attitude(m); },
           [this](const proto::AnalogInputs& m) { on_analog(m); },
           [this](const proto::SpeedModeAck& m) { speed_mode_active_ = m.enabled; },
-          [this](const proto::ImuAccel& m) { telemetry_.accel = m; },
+          [this](const proto::ImuAccel& m) { on_accel(m); },
           [this](const proto::Battery& m) { telemetry_.battery_v = m.voltage_v; },
           [this](const proto::DigitalInputs& m) { telemetry_.digital_mask = m.inputs_mask; },
           [this](const proto::LinkStatistics& m) { telemetry_.firmware_link_statistics = m; },
@@ -142,6 +143,15 @@ void ProtocolPlatform::on_telemetry(const proto::MotorTelemetry& telemetry) {
 void ProtocolPlatform::on_attitude(const proto::ImuAttitude& attitude) {
   telemetry_.imu.yaw_rate_rad_s = proto::yaw_rate_ccw_rad_s(attitude.yaw_rate_cw_deg_s);
   telemetry_.imu.heading_rad = proto::heading_ccw_rad(attitude.heading_cw_deg);
+}
+
+void ProtocolPlatform::on_accel(const proto::ImuAccel& accel) {
+  // Each report stands for one report period of the SPEC's rate, wherever the host's clock was
+  // when it arrived: reports that queued behind a slow tick still count in full.
+  static constexpr double kReportPeriod_s = 1.0 / proto::find_message("ImuAccel")->budget_rate_hz;
+  // Board axes are x forward, y left; the stack's body frame has y to the right.
+  telemetry_.imu.forward_accel_integral_m_s += static_cast<double>(accel.accel_x_m_s2) * kReportPeriod_s;
+  telemetry_.imu.right_accel_integral_m_s -= static_cast<double>(accel.accel_y_m_s2) * kReportPeriod_s;
 }
 
 void ProtocolPlatform::on_analog(const proto::AnalogInputs& analog) {

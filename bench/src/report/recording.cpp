@@ -125,14 +125,18 @@ std::optional<BandViolation> check_duration(const Trace& run, const Trace& recor
                                             std::uint64_t shift_us) {
   const std::uint64_t run_end_us = run.samples.empty() ? 0 : run.samples.back().time_us;
   const std::uint64_t recording_end_us = recording.samples.back().time_us;
-  const double allowed_s = static_cast<double>(shift_us + std::max(run.header.sample_period_us,
-                                                                   recording.header.sample_period_us)) /
-                           kMicrosPerSecond;
-  const double run_s = static_cast<double>(run_end_us) / kMicrosPerSecond;
-  const double recording_s = static_cast<double>(recording_end_us) / kMicrosPerSecond;
-  if (std::abs(run_s - recording_s) <= allowed_s) {
+  const std::uint64_t allowed_us =
+      shift_us + std::max(run.header.sample_period_us, recording.header.sample_period_us);
+  // Judged in whole microseconds: in seconds, 0.86 - 0.84 > 0.02 and an end exactly on the
+  // band's edge would fail while the message shows it inside.
+  const std::uint64_t apart_us = run_end_us > recording_end_us ? run_end_us - recording_end_us
+                                                               : recording_end_us - run_end_us;
+  if (apart_us <= allowed_us) {
     return std::nullopt;
   }
+  const double allowed_s = static_cast<double>(allowed_us) / kMicrosPerSecond;
+  const double run_s = static_cast<double>(run_end_us) / kMicrosPerSecond;
+  const double recording_s = static_cast<double>(recording_end_us) / kMicrosPerSecond;
   return BandViolation{std::min(run_end_us, recording_end_us), kDurationSignal, run_s,
                        recording_s - allowed_s, recording_s + allowed_s};
 }

@@ -75,6 +75,14 @@ void append_recording_failures(const scenario::Scenario& scenario, Trace& run) {
                                    " --out " + compare.recording_path + "`");
     return;
   }
+  // A recording is one seed's run; under another seed (--seeds) every band may be left for that
+  // reason alone, so it is said first, before the signals that show it.
+  if (run.header.seed != recording->header.seed) {
+    run.verdict.failures.push_back(
+        prefix + "the recording was made with seed " + std::to_string(recording->header.seed) +
+        " and this run uses seed " + std::to_string(run.header.seed) +
+        "; a recording holds one seed's run, so compare it under that seed");
+  }
   const ComparisonSpec spec = comparison_spec(compare, recording->header);
   for (const std::string& failure : band_failures(run, *recording, spec)) {
     run.verdict.failures.push_back(prefix + failure);

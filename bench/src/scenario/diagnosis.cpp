@@ -97,16 +97,18 @@ std::optional<std::string> diagnose_travel_distance(
   for (const std::vector<std::string>& failures : step_failures) {
     if (!failures.empty()) return std::nullopt;
   }
-  const StepObservation* travel = nullptr;
+  // Summed over the travel steps: a wrong wheel radius scales each of them alike, and a drive
+  // there and back, which ends where it started, still shows it.
+  double odometry_m = 0.0;
+  double truth_m = 0.0;
   for (std::size_t i = 0; i < scenario.mission.size() && i < run.steps.size(); ++i) {
     if (!is_travel(scenario.mission[i])) continue;
-    if (travel != nullptr) return std::nullopt;
-    travel = &run.steps[i];
+    const StepObservation& travel = run.steps[i];
+    if (!travel.result) return std::nullopt;
+    odometry_m += travel.result->distance_m;
+    truth_m += travel.truth_path_m;
   }
-  if (travel == nullptr || !travel->result) return std::nullopt;
-  const double odometry_m = travel->result->distance_m;
   if (odometry_m < kDistanceMinM) return std::nullopt;
-  const double truth_m = std::hypot(run.final_relative.x_m, run.final_relative.y_m);
   const double ratio = truth_m / odometry_m;
   if (!std::isfinite(ratio) || std::abs(ratio - 1.0) <= kDistanceRatioTolerance) return std::nullopt;
   const double radius_m = scenario.robot.geometry.wheel_radius_m;

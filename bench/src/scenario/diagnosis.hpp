@@ -19,9 +19,10 @@ namespace hil::bench::scenario::detail {
                                                              const StepObservation& observed);
 
 // Why a run failed (`run_failures` not empty) although every step met its own expectations,
-// when the mission's only travel step drove a distance other than its odometry says: odometry
-// against ground truth, and the wheel radius that would explain it. Nothing without such
-// evidence (no travel step, several, a failed step, or a ratio within kDistanceRatioTolerance).
+// when the mission's travel steps drove a distance other than their odometry says: odometry
+// against the ground-truth path, summed over the travel steps, and the wheel radius that would
+// explain it. Nothing without such evidence (no travel step, one that never ended, a failed
+// step, no ground truth, or a ratio within kDistanceRatioTolerance).
 [[nodiscard]] std::optional<std::string> diagnose_travel_distance(
     const Scenario& scenario, const RunObservation& run,
     const std::vector<std::vector<std::string>>& step_failures,

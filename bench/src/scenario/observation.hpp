@@ -22,6 +22,7 @@ struct StepObservation {
   std::uint64_t start_us = 0;               // since the mission started
   std::uint64_t end_us = 0;
   std::vector<double> wheel_rotation_rad;        // ground truth, per plant wheel
+  double truth_path_m = 0.0;                     // ground-truth distance driven (NaN: no truth)
   std::array<double, kPorts> command_integral{};  // wire units x s, per port
 };
 

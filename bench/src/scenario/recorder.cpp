@@ -94,6 +94,7 @@ void Recorder::mission_started() {
   start_us_ = session_.now_us();
   last_tick_us_ = start_us_;
   start_truth_ = truth_pose(session_.truth());
+  last_truth_ = start_truth_;
   const auto& wire = session_.wire_log();
   wire_out_seen_ = wire.host_to_firmware.size();
   wire_in_seen_ = wire.firmware_to_host.size();
@@ -140,8 +141,12 @@ void Recorder::integrate(double dt_s) {
   const auto& status = session_.platform().telemetry().status;
   if (status) run_.firmware_flags_seen |= status->flags;
 
+  const trace::PoseWorld truth_now = truth_pose(session_.truth());
+  const double moved_m = std::hypot(truth_now.x_m - last_truth_.x_m, truth_now.y_m - last_truth_.y_m);
+  last_truth_ = truth_now;
   if (current_step_ >= run_.steps.size() || !run_.steps[current_step_].started) return;
   StepObservation& step = run_.steps[current_step_];
+  step.truth_path_m += moved_m;
   // Real time: the newest truth record stands for the whole tick (records come at least as
   // often as ticks, see RealtimeSession).
   if (const std::optional<platform::TruthSample> truth = session_.truth()) {

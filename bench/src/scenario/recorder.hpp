@@ -48,6 +48,7 @@ class Recorder {
   std::vector<std::uint8_t> ports_;  // robot motor ports, in the robot's wheel order
   std::uint64_t start_us_ = 0;       // emulator time at mission start
   trace::PoseWorld start_truth_;
+  trace::PoseWorld last_truth_;      // at the previous tick, for the steps' truth paths
   trace::PoseWorld plan_relative_;   // the integrated motion-layer setpoint, start frame
   std::uint64_t last_tick_us_ = 0;
   std::uint64_t next_sample_us_ = 0;

@@ -26,9 +26,14 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
 // with where the scenario names it.
 template <class Load>
 auto load_referenced(Fields& root, const std::string& key, const std::string& path, Load load) {
-  if (!std::filesystem::exists(path)) {
-    root.fail(key, "'" + root.text(key) + "' (" + path +
-                       ") does not exist; the path is relative to the scenario file");
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) {
+    // A name the file system refuses (too long, a bad component) is named with the system's
+    // reason, so the user is not told to look for a file that cannot exist.
+    root.fail(key, "'" + root.text(key) + "' (" + path + ") " +
+                       (error ? "cannot be looked up: " + error.message()
+                              : std::string("does not exist")) +
+                       "; the path is relative to the scenario file");
   }
   try {
     return load(path);

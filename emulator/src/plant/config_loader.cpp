@@ -8,6 +8,9 @@
 namespace hil::emulator::plant {
 namespace {
 
+constexpr double kMaxChassisSize_m = 2.0;
+constexpr double kMaxWheelRadius_m = 0.25;
+constexpr double kMaxMass_kg = 50.0;
 constexpr const char* kDifferentialWheels[] = {"left", "right"};
 constexpr const char* kMecanumWheels[] = {"front_left", "front_right", "back_left", "back_right"};
 
@@ -49,6 +52,7 @@ void read_imu(YamlSection section, ImuConfig& imu) {
   section.read_non_negative("gyro_bias_dps", imu.gyro_bias_dps);
   section.read_non_negative("bias_walk_dps_per_sqrt_s", imu.bias_walk_dps_per_sqrt_s);
   section.read_non_negative("accel_noise_m_s2", imu.accel_noise_m_s2);
+  section.read_positive("accel_bandwidth_hz", imu.accel_bandwidth_hz);
   const YAML::Node mounting = section.node("mounting");
   if (mounting.IsDefined()) {
     const auto bad = [&] {
@@ -172,6 +176,15 @@ void validate_values(const PlantConfig& config) {
         c.friction_coefficient > 0.0)) {
     invalid(config, "chassis mass, size, wheel radius, wheel spacing, friction and slip speed must be positive",
             "fix the chassis section");
+  }
+  // Box2D is tuned for bodies of 0.1 to 10 m; a chassis far beyond a small robot's size stops
+  // being simulated faithfully and, at astronomic sizes, overflows Box2D's floats.
+  if (c.length_m > kMaxChassisSize_m || c.width_m > kMaxChassisSize_m || c.wheelbase_m > kMaxChassisSize_m ||
+      c.track_width_m > kMaxChassisSize_m || c.wheel_radius_m > kMaxWheelRadius_m || c.mass_kg > kMaxMass_kg) {
+    invalid(config,
+            "chassis sizes above 2 m, a wheel radius above 0.25 m or a mass above 50 kg are outside the small "
+            "mobile robots this plant simulates",
+            "give the chassis in metres and kilograms (e.g. width_m: 0.20, mass_kg: 2.0)");
   }
   if (c.length_m < 0.05 || c.width_m < 0.05) {
     invalid(config, "chassis length_m and width_m must be at least 0.05 m",

@@ -15,6 +15,9 @@ ImuModel::ImuModel(const ImuConfig& config, std::uint64_t seed)
   for (auto& bias : bias_rad_s_) {
     bias = config.gyro_bias_dps / kDegPerRad * rng_.gaussian();
   }
+  // Powered up at rest: the filter holds gravity already, so no start-up transient is reported.
+  accel_board_m_s2_ = to_board({0.0, 0.0, kGravity_m_s2});
+  accel_stage_m_s2_ = accel_board_m_s2_;
 }
 
 Vec3 ImuModel::to_board(const Vec3& body) const {
@@ -41,8 +44,22 @@ void ImuModel::update(double dt_s, double yaw_rate_rad_s, const Vec3& accel_body
   if (faults.imu_yaw_sign_error) {
     rate_board_rad_s_[2] = -rate_board_rad_s_[2];
   }
-  accel_board_m_s2_ = to_board({accel_body_m_s2[0], accel_body_m_s2[1],
-                                accel_body_m_s2[2] + kGravity_m_s2});
+  // The physics step is fixed: the exp is taken once, not at every step.
+  if (dt_s != blend_dt_s_) {
+    // Two equal first-order stages: the cascade's -3 dB point is sqrt(sqrt(2) - 1) = 0.6436 of
+    // one stage's corner frequency.
+    const double stage_time_constant_s =
+        0.6436 / (2.0 * std::numbers::pi * config_.accel_bandwidth_hz);
+    accel_blend_ = 1.0 - std::exp(-dt_s / stage_time_constant_s);
+    blend_dt_s_ = dt_s;
+  }
+  const double blend = accel_blend_;
+  const Vec3 specific_force = to_board({accel_body_m_s2[0], accel_body_m_s2[1],
+                                        accel_body_m_s2[2] + kGravity_m_s2});
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    accel_stage_m_s2_[axis] += blend * (specific_force[axis] - accel_stage_m_s2_[axis]);
+    accel_board_m_s2_[axis] += blend * (accel_stage_m_s2_[axis] - accel_board_m_s2_[axis]);
+  }
   heading_ccw_rad_ = std::remainder(heading_ccw_rad_ + rate_board_rad_s_[2] * dt_s,
                                     2.0 * std::numbers::pi);
 }

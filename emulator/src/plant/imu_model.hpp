@@ -1,8 +1,8 @@
 #pragma once
 // MPU-9250 class IMU with on-chip 6-axis fusion: gyro with per-axis bias that random-walks,
 // white noise per sample, accelerometer, and the fused heading the real firmware reports:
-// integrated from the biased gyro (no magnetometer), so it drifts. Readings are in the board
-// frame: board = mounting * body.
+// integrated from the biased gyro (no magnetometer), so it drifts. The accelerometer goes through
+// the chip's digital low-pass. Readings are in the board frame: board = mounting * body.
 #include <array>
 #include <cstdint>
 
@@ -30,6 +30,7 @@ class ImuModel {
     for (std::size_t axis = 0; axis < 3; ++axis) {
       hasher.add(bias_rad_s_[axis]);
       hasher.add(rate_board_rad_s_[axis]);
+      hasher.add(accel_stage_m_s2_[axis]);
       hasher.add(accel_board_m_s2_[axis]);
     }
     hasher.add(heading_ccw_rad_);
@@ -42,6 +43,10 @@ class ImuModel {
   Rng rng_;
   Vec3 bias_rad_s_{};
   Vec3 rate_board_rad_s_{};   // true rate plus bias, what the fusion integrates
+  double blend_dt_s_ = 0.0;  // the step accel_blend_ was computed for
+  double accel_blend_ = 0.0;
+  // The low-pass's two stages; the second is the reading.
+  Vec3 accel_stage_m_s2_{};
   Vec3 accel_board_m_s2_{};
   double heading_ccw_rad_ = 0.0;
 };

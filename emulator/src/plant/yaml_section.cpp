@@ -243,7 +243,8 @@ void YamlSection::finish() const {
 YAML::Node load_yaml_file(const std::string& path) {
   // Checked first because yaml-cpp 0.7 leaks its read buffer when reading throws, as reading a
   // directory does; and "cannot open" would misname the problem.
-  if (std::filesystem::is_directory(path)) {
+  std::error_code ignored;  // a path that cannot be looked up is reported by the open below
+  if (std::filesystem::is_directory(path, ignored)) {
     throw std::runtime_error(path + ": is a directory, not a YAML file. Name the file itself");
   }
   try {

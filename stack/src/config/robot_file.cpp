@@ -169,6 +169,8 @@ void read_guards(YamlReader r, Guards& g) {
                                            Range::positive, d.stall_min_turn_rate_rad_s);
   g.stall_duration_s =
       r.quantity("stall_duration", Dimension::time, Range::positive, d.stall_duration_s);
+  g.stall_observer_time_constant_s = r.quantity("stall_observer_time_constant", Dimension::time,
+                                                Range::positive, d.stall_observer_time_constant_s);
   r.finish();
 }
 

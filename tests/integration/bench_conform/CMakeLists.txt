@@ -12,15 +12,9 @@ hil_add_gtest(hil_bench_conform_cli_tests LABELS integration
 target_compile_definitions(hil_bench_conform_cli_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
 add_dependencies(hil_bench_conform_cli_tests hilbench hilemu)
 
-# Need vcan0 up, so only the `vcan` label (ci/vcan-uml). Each puts a hilemu on vcan0, which
-# floods the bus with telemetry: they run alone, like tests/integration/hilemu's.
+# Need vcan0 up, so only the `vcan` label (ci/vcan-uml); like every vcan test they run alone.
 hil_add_gtest(hil_bench_vcan_tests LABELS vcan
   SOURCES conform_vcan_test.cpp canplayer_hilemu_test.cpp
   LIBS hil::bench)
 target_compile_definitions(hil_bench_vcan_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
 add_dependencies(hil_bench_vcan_tests hilbench hilemu)
-set(bench_vcan_serial_script ${CMAKE_CURRENT_BINARY_DIR}/hil_bench_vcan_tests_serial.cmake)
-file(WRITE ${bench_vcan_serial_script} "if(hil_bench_vcan_tests_TESTS)\n"
-  "  set_tests_properties(\${hil_bench_vcan_tests_TESTS} PROPERTIES RUN_SERIAL TRUE)\n"
-  "endif()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${bench_vcan_serial_script})

@@ -12,6 +12,7 @@ hil_add_gtest(hil_stack_tests
     trapezoid_test.cpp
     motor_adapter_test.cpp
     frames_odometry_test.cpp
+    velocity_observer_test.cpp
     pid_drive_test.cpp
     motion_closed_loop_test.cpp
     steps_conditions_test.cpp

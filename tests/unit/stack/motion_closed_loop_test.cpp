@@ -260,5 +260,29 @@ TEST(ClosedLoop, StallMidwayStopsTheRobot) {
   for (const MotorState& m : f.runner.state().motors) EXPECT_EQ(m.target_rad_s, 0.0);
 }
 
+
+// A wall stops the body while the wheels slip on and keep turning at their target: wheel speed
+// alone says "moving". The accelerometer saw the stop, so the step still ends stalled, on every
+// travel direction, within stall_duration (0.3 s) plus the stop itself.
+TEST(ClosedLoop, WheelsSlippingAtAWallStillEndTheStepStalled) {
+  for (const Step& step : {drive_forward({.cm = 80}), drive_backward({.cm = 80}),
+                           strafe_left({.cm = 80}), drive_angle(135, {.cm = 80}),
+                           drive_forward({.until = after_seconds(10)})}) {
+    MissionFixture f(mecanum_robot());
+    f.runner.start(step);
+    for (int i = 0; i < 150; ++i) {
+      f.platform.advance(0.01);
+      (void)f.runner.tick();
+    }
+    f.platform.body_held = true;
+    (void)testing::run_mission(f.runner, f.platform, 5.0);
+    const StepResult& result = f.runner.state().finished_steps.back();
+    EXPECT_EQ(result.reason, TerminationReason::stalled) << step.name() << ": " << result.message;
+    // 1.5 s of driving, then 0.3 s of stall_duration and a few ticks for the estimate to fall.
+    EXPECT_LT(result.duration_s, 2.0) << step.name();
+    for (const MotorState& m : f.runner.state().motors) EXPECT_EQ(m.target_rad_s, 0.0) << step.name();
+  }
+}
+
 }  // namespace
 }  // namespace hil::stack

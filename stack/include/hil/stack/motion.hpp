@@ -24,6 +24,7 @@ struct MotionFeedback {
   Pose2d pose_world;
   double heading_unwrapped_rad = 0.0;  // IMU, since odometry reset
   ChassisVelocity body_measured;       // vx, vy from the wheels; wz from the IMU
+  ChassisVelocity body_observed;       // body_measured corrected by the accelerometer
   bool wheel_odometry_valid = true;    // false in Speed Mode: BEMF reads zero there
 };
 
@@ -60,6 +61,7 @@ class TranslationMotion : public MotionPrimitive {
 
  private:
   [[nodiscard]] double along_velocity(double progress_m, const MotionFeedback& feedback);
+  [[nodiscard]] double along_direction(const ChassisVelocity& body) const;
 
   TranslationGoal goal_;
   MotionGains gains_;

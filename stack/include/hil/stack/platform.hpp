@@ -8,6 +8,8 @@
 //  - IMU heading and yaw rate are counter-clockwise positive radians. The firmware reports
 //    clockwise degrees [0, 360) and deg/s; negating and converting is the implementation's job.
 //  - Motor readbacks are in firmware units, as the motor is wired (the stack applies `inverted`).
+//  - Acceleration comes integrated over every accelerometer report (low-passed on the chip), in
+//    m/s along the body's forward and right axes, so a late poll loses none of it.
 
 #include <cstdint>
 
@@ -50,6 +52,12 @@ struct MotorReadback {
 struct ImuReading {
   double yaw_rate_rad_s = 0.0;  // counter-clockwise positive
   double heading_rad = 0.0;     // counter-clockwise positive, any 2*pi branch
+  // Horizontal acceleration integrated since the platform started, in the body frame of
+  // ChassisVelocity (y to the right; the firmware's board y points left, so the implementation
+  // negates it): every accelerometer report times its report period. The difference between two
+  // polls is the velocity change between them, however late a poll comes.
+  double forward_accel_integral_m_s = 0.0;
+  double right_accel_integral_m_s = 0.0;
 };
 
 class Platform {

@@ -99,6 +99,9 @@ struct Guards {
   double stall_min_speed_m_s = 0.03;
   double stall_min_turn_rate_rad_s = 0.2;
   double stall_duration_s = 0.3;
+  // How fast the travel-speed estimate the stall guard judges returns from the accelerometer's
+  // account to the wheels' (velocity_observer.hpp).
+  double stall_observer_time_constant_s = 10.0;
 };
 
 struct SpeedModeSettings {

@@ -17,6 +17,7 @@
 #include "hil/stack/platform.hpp"
 #include "hil/stack/robot_config.hpp"
 #include "hil/stack/step.hpp"
+#include "hil/stack/velocity_observer.hpp"
 
 namespace hil::stack {
 
@@ -70,6 +71,7 @@ class Runner {
   std::vector<MotorAdapter> adapters_;
   Drive drive_;
   Odometry odometry_;
+  VelocityObserver observer_;
   std::optional<Step> mission_;
   bool mission_started_ = false;
   std::optional<std::uint64_t> last_tick_us_;

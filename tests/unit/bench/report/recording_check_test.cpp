@@ -105,8 +105,12 @@ TEST_F(CompareRun, TheSameSeedStaysInsideEveryBand) {
 TEST_F(CompareRun, ADifferentSeedLeavesABandAndSaysWhichWhenAndByHowMuch) {
   const Trace run = test::run_trace(comparing(), 2);
   ASSERT_FALSE(run.verdict.passed);
+  ASSERT_GE(run.verdict.failures.size(), 2U);
+  EXPECT_EQ(run.verdict.failures[0],
+            "compare with rec: the recording was made with seed 1 and this run uses seed 2; a "
+            "recording holds one seed's run, so compare it under that seed");
   EXPECT_THAT(
-      run.verdict.failures.front(),
+      run.verdict.failures[1],
       ::testing::MatchesRegex("compare with rec: at t=[0-9.]+ s [a-z0-9_]+ = .* is (above|below) "
                               "the band \\[.*\\] of the recording \\(by .*\\)"));
 }

@@ -108,6 +108,11 @@ TEST(Recording, ARunOfTheWrongLengthFailsOnDuration) {
   const auto close = compare_to_recording(ramp(0.0, 0, 199), ramp(), band_on_x(0.01, 20'000));
   ASSERT_TRUE(close.ok());
   EXPECT_FALSE(close->first_violation.has_value());
+  // Exactly on the band's edge is inside (0.84 s against 0.87 s with 20 ms + one 10 ms period:
+  // 0.87 - 0.84 exceeds 0.03 in floating point, so the rule is judged in microseconds).
+  const auto on_edge = compare_to_recording(ramp(0.0, 0, 85), ramp(0.0, 0, 88), band_on_x(0.01, 20'000));
+  ASSERT_TRUE(on_edge.ok());
+  EXPECT_FALSE(on_edge->first_violation.has_value());
 }
 
 TEST(Recording, BadSpecsAreErrorsThatSayWhy) {

@@ -141,6 +141,14 @@ TEST(ScenarioFile, MissingReferencedFileSaysPathsAreRelative) {
   EXPECT_THAT(error, HasSubstr("relative to the scenario file"));
 }
 
+TEST(ScenarioFile, AReferencedNameTheFileSystemRefusesIsNamedWithItsReason) {
+  // 300 bytes: longer than any Linux file-name component (NAME_MAX is 255).
+  const std::string too_long = std::string(300, 'x') + "/plant.yaml";
+  const std::string error = load_error(replaced(kValidMecanum, "../../plants/mecanum.yaml", too_long));
+  EXPECT_THAT(error, StartsWith("test.yaml:4:8: plant:"));
+  EXPECT_THAT(error, HasSubstr("cannot be looked up: File name too long"));
+}
+
 TEST(ScenarioFile, OtherFormatVersionIsRejected) {
   EXPECT_THAT(load_error(replaced(kValidMecanum, "format: 1", "format: 2")),
               HasSubstr("reads scenario format 1"));

@@ -65,6 +65,11 @@ TEST_F(PlantFileErrors, BadValuesAreRefused) {
   EXPECT_THAT(load_error("chassis:\n  kind: tank\n"), HasSubstr("use one of: differential, mecanum"));
   EXPECT_THAT(load_error("motor:\n  gear_ratio: 30\n"), HasSubstr("lacks the required key 'kind'"));
   EXPECT_THAT(load_error("chassis: [1, 2\n"), HasSubstr("YAML syntax error"));
+  // A fuzzer found a width of 2e22 m, which overflowed Box2D's floats within 50 ms of driving.
+  EXPECT_THAT(load_error("chassis:\n  kind: mecanum\n  width_m: 2.0e22\n"),
+              HasSubstr("outside the small mobile robots this plant simulates"));
+  EXPECT_THAT(load_error("chassis:\n  kind: mecanum\n  mass_kg: 80\n"),
+              HasSubstr("a mass above 50 kg"));
 }
 
 TEST_F(PlantFileErrors, WiringMistakesAreRefused) {

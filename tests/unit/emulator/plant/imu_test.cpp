@@ -1,6 +1,8 @@
 // IMU: gyro bias and drift, the fused heading as the firmware reports it, mounting and faults.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "plant_test_support.hpp"
 
 namespace hil::emulator {
@@ -77,6 +79,35 @@ TEST(Imu, AccelerometerSeesGravityAtRest) {
   const firmware::ImuSample sample = plant.read_imu();
   EXPECT_NEAR(sample.accel_m_s2[2], 9.80665, 1e-4);
   EXPECT_NEAR(sample.accel_m_s2[0], 0.0, 1e-4);
+}
+
+
+// The firmware polls the IMU every 20 ms; a wall stops the body within one 1 ms physics step. The
+// low-pass must spread that stop over enough polls that the readings, summed as a host would
+// integrate them, still give the body's velocity change, whatever the phase of the polls.
+TEST(Imu, PolledAccelerationIntegratesToTheVelocityChangeOfAWallCollision) {
+  PlantConfig config = exact_imu_config();
+  config.map.walls.push_back({{0.5, -1.0}, {0.5, 1.0}});
+  constexpr std::uint32_t kPollUs = 20'000;
+  for (std::uint32_t phase_us = 0; phase_us < kPollUs; phase_us += 5'000) {
+    Plant plant(config, 3);
+    hold(plant, {340, 340, 340, 340}, phase_us);
+    double integrated_m_s = 0.0;
+    double peak_speed_m_s = 0.0;
+    for (std::uint32_t t = 0; t < 3'000'000; t += kPollUs) {
+      hold(plant, {340, 340, 340, 340}, kPollUs);
+      integrated_m_s += static_cast<double>(plant.read_imu().accel_m_s2[0]) * (kPollUs * 1e-6);
+      peak_speed_m_s = std::max(peak_speed_m_s, plant.ground_truth().velocity_body.forward_m_s);
+    }
+    const GroundTruth truth = plant.ground_truth();
+    ASSERT_TRUE(truth.chassis_in_contact) << "the robot never reached the wall";
+    ASSERT_GT(peak_speed_m_s, 0.1);
+    // At the wall the body is still, so the sum must come back to zero: within 10 % of the speed
+    // it lost there (the two-stage 5 Hz filter sampled at 50 Hz integrates to 0.92..1.04 of a
+    // step's velocity change, by the phase of the polls).
+    EXPECT_NEAR(integrated_m_s, truth.velocity_body.forward_m_s, 0.1 * peak_speed_m_s)
+        << "polls at phase " << phase_us << " us";
+  }
 }
 
 }  // namespace

@@ -51,7 +51,12 @@ void KinematicPlatform::advance(double dt_s) {
     if (!speed_mode_active_) w.position_ticks += w.shaft_rad_s * dt_s / w.calibration.ticks_to_rad;
     wheel_speeds(static_cast<Eigen::Index>(i)) = wheel_rad_s(i);
   }
-  const ChassisVelocity body = Kinematics(truth_.geometry).forward(wheel_speeds);
+  const ChassisVelocity wheels_body = Kinematics(truth_.geometry).forward(wheel_speeds);
+  const ChassisVelocity body = body_held ? ChassisVelocity{} : wheels_body;
+  // Body frame y to the right, yaw counter-clockwise: what an accelerometer on the body reads.
+  forward_accel_integral_m_s_ += (body.vx_m_s - body_.vx_m_s) + body.wz_rad_s * body.vy_m_s * dt_s;
+  right_accel_integral_m_s_ += (body.vy_m_s - body_.vy_m_s) - body.wz_rad_s * body.vx_m_s * dt_s;
+  body_ = body;
   // World frame x forward / y left / CCW heading, body vy to the right: a rightward body velocity
   // points at heading - 90 deg in the world.
   const double c = std::cos(pose_.heading_rad);
@@ -92,7 +97,9 @@ MotorReadback KinematicPlatform::motor_readback(MotorPort port) const {
           static_cast<std::int32_t>(static_cast<std::uint32_t>(ticks & 0xffffffff))};
 }
 
-ImuReading KinematicPlatform::imu() const { return {yaw_rate_rad_s_, pose_.heading_rad}; }
+ImuReading KinematicPlatform::imu() const {
+  return {yaw_rate_rad_s_, pose_.heading_rad, forward_accel_integral_m_s_, right_accel_integral_m_s_};
+}
 
 void KinematicPlatform::request_speed_mode(bool enabled) {
   speed_mode_requested_ = enabled;

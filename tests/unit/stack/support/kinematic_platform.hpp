@@ -59,6 +59,7 @@ class KinematicPlatform : public Platform {
   double wheel_time_constant_s = 0.03;
   double pwm_top_speed_rad_s = 5.5;           // wheel speed at 100 % PWM
   bool chassis_blocked = false;               // against a wall: nothing turns
+  bool body_held = false;                     // against a wall: the wheels turn and slip
   std::vector<double> wheel_gain;             // actual / commanded speed per wheel (1 = healthy)
   std::optional<double> speed_mode_ack_delay_s = 0.05;  // empty: the firmware never acknowledges
   bool link_up = true;
@@ -80,7 +81,10 @@ class KinematicPlatform : public Platform {
   RobotConfig truth_;
   std::vector<Wheel> wheels_;
   TruePose pose_;
+  ChassisVelocity body_;
   double yaw_rate_rad_s_ = 0.0;
+  double forward_accel_integral_m_s_ = 0.0;
+  double right_accel_integral_m_s_ = 0.0;
   std::uint64_t now_us_ = 0;
   bool speed_mode_active_ = false;
   bool speed_mode_requested_ = false;

@@ -41,7 +41,6 @@ struct TelemetryCache {
   std::array<protocol::MotorTelemetry, protocol::kMotorCount> motors{};
   std::array<bool, protocol::kMotorCount> motor_seen{};
   stack::ImuReading imu;
-  protocol::ImuAccel accel;
   float battery_v = 0.0F;
   std::uint16_t digital_mask = 0;
   std::array<std::uint16_t, 16> analog_counts{};
@@ -99,6 +98,7 @@ class ProtocolPlatform final : public stack::Platform {
   void on_status(const protocol::FirmwareStatus& status);
   void on_ack(const protocol::Ack& ack);
   void on_telemetry(const protocol::MotorTelemetry& telemetry);
+  void on_accel(const protocol::ImuAccel& accel);
   void on_attitude(const protocol::ImuAttitude& attitude);
   void on_analog(const protocol::AnalogInputs& analog);
   void restart_handshake();

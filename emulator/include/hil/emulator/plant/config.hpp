@@ -51,6 +51,9 @@ struct ImuConfig {
   double gyro_bias_dps = 0.1;          // initial bias magnitude sigma, drawn from the seed
   double bias_walk_dps_per_sqrt_s = 0.005;
   double accel_noise_m_s2 = 0.02;
+  // -3 dB bandwidth of the accelerometer's digital low-pass (MPU-9250 A_DLPF_CFG 6: 5.05 Hz).
+  // Without it the firmware's 50 Hz polling would see a 1 ms collision spike one time in 20.
+  double accel_bandwidth_hz = 5.05;
   // board = mounting * body; rows/columns x forward, y left, z up. A sign/permutation matrix.
   std::array<std::array<double, 3>, 3> mounting = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
 };
