@@ -17,7 +17,8 @@ DriveUnit::DriveUnit(const MotorConfig& motor, double wheel_radius_m)
       torque_nm_per_a_(motor.kt_nm_a * motor.gear_ratio),
       inertia_kg_m2_(motor.rotor_inertia_kg_m2 * motor.gear_ratio * motor.gear_ratio +
                      motor.wheel_inertia_kg_m2),
-      tau_electrical_s_(motor.inductance_h / motor.resistance_ohm) {}
+      tau_electrical_s_(motor.inductance_h / motor.resistance_ohm),
+      decay_cache_(kDecayEntries) {}
 
 void DriveUnit::set_input(firmware::BridgeState state, double duty_fraction) {
   state_ = state;
@@ -52,13 +53,18 @@ double DriveUnit::average_current(double dt_s, double supply_v) {
       return (i_inf * t_zero_s + tau * i0) / dt_s;
     }
   }
-  if (dt_s != decay_dt_s_) {
-    decay_dt_s_ = dt_s;
-    decay_ = std::exp(-dt_s / tau);
-  }
-  const double decay = decay_;
+  const double decay = decay_for(dt_s);
   current_a_ = i_inf + (i0 - i_inf) * decay;
   return i_inf + (i0 - i_inf) * tau * (1.0 - decay) / dt_s;
+}
+
+double DriveUnit::decay_for(double dt_s) {
+  const auto slot = static_cast<std::size_t>(dt_s * 1e6 + 0.5) % kDecayEntries;
+  DecayEntry& entry = decay_cache_[slot];
+  if (entry.dt_s != dt_s) {
+    entry = {dt_s, std::exp(-dt_s / tau_electrical_s_)};
+  }
+  return entry.decay;
 }
 
 double DriveUnit::traction(double omega_rad_s, const WheelContact& contact) const {

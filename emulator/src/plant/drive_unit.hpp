@@ -7,7 +7,9 @@
 // would be unstable, and the exact solution also resolves the current decay after a coast
 // starts (what the firmware's 500 us settle waits out). Wheel: implicit Euler on viscous and
 // traction-slip terms (both stiff), Coulomb friction with stiction handled as a stop condition.
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "hil/emulator/firmware/hardware.hpp"
 #include "hil/emulator/plant/config.hpp"
@@ -73,11 +75,17 @@ class DriveUnit {
   double torque_nm_per_a_ = 0.0;        // wheel side: kt * gear ratio
   double inertia_kg_m2_ = 0.0;          // wheel side: rotor * ratio^2 + wheel
   double tau_electrical_s_ = 0.0;
-  // exp(-dt/tau) for the last step length: the plant steps in segments of a few fixed lengths,
-  // and the exponential was a fifth of the in-process loop's time (callgrind). Same value, so
-  // traces do not change.
-  double decay_dt_s_ = -1.0;
-  double decay_ = 0.0;
+  // exp(-dt/tau) by step length, direct-mapped on whole microseconds (every segment of a 1 ms
+  // physics step has its own entry): a mission's segments take a few dozen lengths, in turn, and
+  // one exp per wheel and segment was 4 % of the in-process loop (callgrind). An entry holds its
+  // exact dt, so a hit returns what the exp would, and traces do not change.
+  struct DecayEntry {
+    double dt_s = -1.0;
+    double decay = 0.0;
+  };
+  static constexpr std::size_t kDecayEntries = 1024;
+  double decay_for(double dt_s);
+  std::vector<DecayEntry> decay_cache_;
 
   firmware::BridgeState state_ = firmware::BridgeState::kCoast;
   double duty_fraction_ = 0.0;

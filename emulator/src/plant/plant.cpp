@@ -53,12 +53,40 @@ struct Plant::Impl {
     return {wiring.connected, wiring.wheel, static_cast<double>(wiring.polarity) * reversal};
   }
 
+  // The faults the routes depend on. The bench writes faults between any two calls, so the
+  // routes are recomputed when these differ from the ones they were made for; doing it on every
+  // segment and every terminal reading was a tenth of the in-process loop (callgrind).
+  struct RoutingFaults {
+    std::array<std::uint8_t, firmware::kMotorPorts> port_permutation{};
+    std::array<bool, firmware::kMotorPorts> motor_reversed{};
+    std::array<bool, firmware::kMotorPorts> motor_dead{};
+    bool operator==(const RoutingFaults&) const = default;
+  };
+
+  void refresh_routes() {
+    const RoutingFaults routing{faults.port_permutation, faults.motor_reversed, faults.motor_dead};
+    if (!routes_made || routing != routed_faults) {
+      routed_faults = routing;
+      routes_made = true;
+      for (std::uint8_t each = 0; each < firmware::kMotorPorts; ++each) {
+        routes[each] = route(each);
+      }
+      inputs_routed = false;
+    }
+  }
+
   // Applies the ports' bridge commands to the wheels they reach now, so a permutation fault
-  // takes effect at once; a wheel no port reaches is left floating.
+  // takes effect at once; a wheel no port reaches is left floating. Does nothing when neither
+  // a bridge command nor a route changed since the last call: the units hold that input.
   void route_commands() {
+    refresh_routes();
+    if (inputs_routed) {
+      return;
+    }
+    inputs_routed = true;
     std::array<bool, kMaxWheels> commanded{};
     for (std::uint8_t port = 0; port < firmware::kMotorPorts; ++port) {
-      const Route r = route(port);
+      const Route& r = routes[port];
       if (!r.connected) {
         continue;
       }
@@ -118,6 +146,10 @@ struct Plant::Impl {
   std::array<firmware::BridgeState, firmware::kMotorPorts> port_state{};
   std::array<double, firmware::kMotorPorts> port_duty{};
   std::array<double, kMaxWheels> traction_impulse_n_s{};
+  std::array<Route, firmware::kMotorPorts> routes{};
+  RoutingFaults routed_faults;
+  bool routes_made = false;
+  bool inputs_routed = false;
   Battery battery;
   BemfSense bemf;
   ImuModel imu;
@@ -142,8 +174,13 @@ void Plant::set_bridge(std::uint8_t port, firmware::BridgeState state, std::int1
   const auto clamped = std::clamp<std::int16_t>(duty_counts, -firmware::kMaxDutyCounts,
                                                  firmware::kMaxDutyCounts);
   // Compare value / 400 is the on-time fraction at 25 kHz: 399 counts is 99.75 %.
-  impl_->port_state[port] = state;
-  impl_->port_duty[port] = static_cast<double>(clamped) / (firmware::kMaxDutyCounts + 1);
+  const double duty = static_cast<double>(clamped) / (firmware::kMaxDutyCounts + 1);
+  Impl& p = *impl_;
+  if (state != p.port_state[port] || duty != p.port_duty[port]) {
+    p.port_state[port] = state;
+    p.port_duty[port] = duty;
+    p.inputs_routed = false;
+  }
 }
 
 firmware::TerminalSample Plant::read_terminals(std::uint8_t port) {
@@ -151,7 +188,8 @@ firmware::TerminalSample Plant::read_terminals(std::uint8_t port) {
     return {};
   }
   Impl& p = *impl_;
-  const Impl::Route r = p.route(port);
+  p.refresh_routes();
+  const Impl::Route r = p.routes[port];
   LeadVoltages leads;
   if (r.connected) {
     p.route_commands();

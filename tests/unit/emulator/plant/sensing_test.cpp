@@ -36,6 +36,30 @@ TEST(TerminalSensing, DrivingShowsTheSupplyBrakingShowsGround) {
   EXPECT_LE(braked.high_counts, 40);  // the standstill offset only
 }
 
+// The bench's fault timeline writes the plant's faults between any two calls, with no bridge
+// command in between: a routing fault must show at the very next reading and step.
+TEST(TerminalSensing, RoutingFaultsWrittenBetweenCallsTakeEffectAtOnce) {
+  Plant plant = quiet_plant();
+  plant.set_bridge(0, BridgeState::kDrive, 200);
+  plant.set_bridge(1, BridgeState::kShortBrake, 0);
+  plant.advance(5000);
+  ASSERT_EQ(plant.read_terminals(0).high_counts, firmware::kAdcFullScaleCounts);
+  plant.faults().motor_dead[0] = true;
+  const firmware::TerminalSample dead = plant.read_terminals(0);
+  EXPECT_EQ(dead.low_counts, 0);
+  EXPECT_LE(dead.high_counts, 40);  // the standstill offset only
+  plant.faults().motor_dead[0] = false;
+  EXPECT_EQ(plant.read_terminals(0).high_counts, firmware::kAdcFullScaleCounts);
+  plant.faults().motor_reversed[0] = true;
+  plant.advance(1);
+  EXPECT_EQ(plant.ground_truth().wheels[0].duty_counts, -200);
+  plant.faults().port_permutation = {1, 0, 2, 3};
+  plant.advance(1);
+  // Ports 0 and 1 now reach each other's wheel.
+  EXPECT_EQ(plant.ground_truth().wheels[1].duty_counts, -200);
+  EXPECT_EQ(plant.ground_truth().wheels[0].bridge, BridgeState::kShortBrake);
+}
+
 TEST(TerminalSensing, CoastShowsFlybackFirstThenBackEmf) {
   Plant plant = quiet_plant();
   plant.set_bridge(0, BridgeState::kDrive, 300);
