@@ -1,5 +1,8 @@
 #include "hil/protocol/serial.hpp"
 
+#include <algorithm>
+#include <cstring>
+
 #include "hil/protocol/crc32c.hpp"
 
 namespace hil::protocol {
@@ -82,15 +85,36 @@ RxResult Deframer::push(std::uint8_t byte) {
   return {};
 }
 
+// What push(byte) does to each byte of a run holding no delimiter, a run at a time: the
+// receive side's loop went byte by byte through every link's traffic.
+void Deframer::append(std::span<const std::uint8_t> run) {
+  counters_.bytes_received += static_cast<std::uint32_t>(run.size());
+  const std::size_t kept = std::min(run.size(), kMaxEncodedFrameBytes - size_);
+  std::memcpy(buffer_ + size_, run.data(), kept);
+  size_ += kept;
+  if (kept < run.size()) {
+    overflow_ = true;
+  }
+}
+
 Deframer::SpanResult Deframer::push(std::span<const std::uint8_t> bytes) {
   std::size_t consumed = 0;
   while (consumed < bytes.size()) {
+    const std::span<const std::uint8_t> rest = bytes.subspan(consumed);
+    const void* delimiter = std::memchr(rest.data(), kFrameDelimiter, rest.size());
+    if (delimiter == nullptr) {
+      append(rest);
+      break;
+    }
+    const auto run = static_cast<std::size_t>(static_cast<const std::uint8_t*>(delimiter) - rest.data());
+    append(rest.first(run));
+    consumed += run;
     const RxResult result = push(bytes[consumed++]);
     if (result.status != RxStatus::Pending) {
       return {result, consumed};
     }
   }
-  return {RxResult{}, consumed};
+  return {RxResult{}, bytes.size()};
 }
 
 RxResult Deframer::reject(Error error) {

@@ -250,5 +250,134 @@ TEST(Framing, IdleDelimitersAreIgnored) {
   EXPECT_EQ(deframer.counters().rejected(), 0U);
 }
 
+// Bit-at-a-time CRC-32C, straight from the polynomial: the reference the table-driven one
+// must equal for every length (whole 4-byte slices, a tail of 1 to 3 bytes, or both).
+std::uint32_t bitwise_crc32c(std::span<const std::uint8_t> data) {
+  std::uint32_t crc = kCrc32cInit;
+  for (const std::uint8_t byte : data) {
+    crc ^= byte;
+    for (int bit = 0; bit < 8; ++bit) {
+      crc = (crc & 1U) != 0U ? (crc >> 1U) ^ 0x82F63B78U : crc >> 1U;
+    }
+  }
+  return crc ^ kCrc32cXorOut;
+}
+
+TEST(Framing, CrcEqualsTheBitwiseDefinitionAtEveryLengthAndSplit) {
+  std::mt19937_64 rng(31);
+  std::vector<std::uint8_t> data(kMaxFrameBytes);
+  for (std::uint8_t& byte : data) {
+    byte = static_cast<std::uint8_t>(rng());
+  }
+  for (std::size_t size = 0; size <= data.size(); ++size) {
+    const std::span<const std::uint8_t> part(data.data(), size);
+    const std::uint32_t expected = bitwise_crc32c(part);
+    ASSERT_EQ(crc32c(part), expected) << size << " bytes";
+    // The incremental form must not depend on where a caller splits its data.
+    const std::size_t split = size / 3;
+    const std::uint32_t state = crc32c_update(kCrc32cInit, part.first(split));
+    ASSERT_EQ(crc32c_update(state, part.subspan(split)) ^ kCrc32cXorOut, expected) << size << " bytes";
+  }
+}
+
+// What a receiver observes of one push: the result, the bytes it took and, for a frame, its
+// content.
+struct Observed {
+  RxStatus status;
+  Error error;
+  std::size_t consumed;
+  std::uint8_t sequence;
+  std::vector<std::uint8_t> records;
+
+  bool operator==(const Observed&) const = default;
+};
+
+Observed observe(const Deframer& deframer, const RxResult& result, std::size_t consumed) {
+  Observed seen{result.status, result.error, consumed, 0, {}};
+  if (result.status == RxStatus::Frame) {
+    seen.sequence = deframer.frame().sequence;
+    for (const Record record : deframer.frame().records) {
+      seen.records.push_back(record.id);
+      seen.records.insert(seen.records.end(), record.payload.begin(), record.payload.end());
+    }
+  }
+  return seen;
+}
+
+// The span form is what links use (a read at a time); it must behave exactly as pushing the
+// same bytes one by one: same results at the same bytes, same frames, same counters, through
+// good frames, garbage, oversized runs and idle delimiters, whatever the read sizes.
+TEST(Framing, SpanPushBehavesAsBytewisePush) {
+  std::mt19937_64 rng(32);
+  FrameEncoder encoder;
+  std::vector<std::uint8_t> stream;
+  for (int i = 0; i < 300; ++i) {
+    std::vector<std::uint8_t> piece;
+    switch (rng() % 4) {
+      case 0:
+        piece = frame_of(encoder, random_message<MotorTelemetry>(rng), random_message<Battery>(rng));
+        break;
+      case 1:
+        piece.resize(std::uniform_int_distribution<std::size_t>(0, 40)(rng));
+        for (std::uint8_t& byte : piece) {
+          byte = static_cast<std::uint8_t>(rng());
+        }
+        break;
+      case 2:
+        piece.assign(kMaxEncodedFrameBytes + rng() % 20, 0x55);
+        break;
+      default:
+        piece.assign(1 + rng() % 3, kFrameDelimiter);
+        break;
+    }
+    stream.insert(stream.end(), piece.begin(), piece.end());
+  }
+
+  Deframer bytewise;
+  std::vector<Observed> expected;
+  std::size_t since_last = 0;
+  for (const std::uint8_t byte : stream) {
+    ++since_last;
+    const RxResult result = bytewise.push(byte);
+    if (result.status != RxStatus::Pending) {
+      expected.push_back(observe(bytewise, result, since_last));
+      since_last = 0;
+    }
+  }
+
+  Deframer spans;
+  std::vector<Observed> seen;
+  std::size_t at = 0;
+  std::size_t pending_bytes = 0;
+  while (at < stream.size()) {
+    const std::size_t read = std::min<std::size_t>(stream.size() - at, 1 + rng() % 200);
+    std::span<const std::uint8_t> rest(stream.data() + at, read);
+    while (!rest.empty()) {
+      const Deframer::SpanResult pushed = spans.push(rest);
+      ASSERT_LE(pushed.consumed, rest.size());
+      pending_bytes += pushed.consumed;
+      rest = rest.subspan(pushed.consumed);
+      if (pushed.result.status != RxStatus::Pending) {
+        seen.push_back(observe(spans, pushed.result, pending_bytes));
+        pending_bytes = 0;
+      } else {
+        ASSERT_TRUE(rest.empty()) << "a pending push must take every byte it was given";
+      }
+    }
+    at += read;
+  }
+
+  EXPECT_EQ(seen, expected);
+  const LinkCounters& a = bytewise.counters();
+  const LinkCounters& b = spans.counters();
+  EXPECT_EQ(b.bytes_received, a.bytes_received);
+  EXPECT_EQ(b.frames_ok, a.frames_ok);
+  EXPECT_EQ(b.frames_lost, a.frames_lost);
+  EXPECT_EQ(b.rejected(), a.rejected());
+  EXPECT_EQ(b.count_of(Error::FrameTooLong), a.count_of(Error::FrameTooLong));
+  EXPECT_GT(a.count_of(Error::FrameTooLong), 0U);  // the stream did exercise the overflow path
+  EXPECT_GT(a.frames_ok, 0U);
+}
+
 }  // namespace
 }  // namespace hil::protocol

@@ -128,6 +128,7 @@ class Deframer {
   LinkCounters& counters() { return counters_; }
 
  private:
+  void append(std::span<const std::uint8_t> run);
   RxResult finish_frame();
   RxResult reject(Error error);
 
