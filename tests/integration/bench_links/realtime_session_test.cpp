@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <thread>
 
 #include "hil/bench/platform/session_factory.hpp"
@@ -61,9 +62,9 @@ TEST(RealtimeSession, SpawnedHilemuDrivesInRealTimeWithGroundTruth) {
   EXPECT_NEAR(session->truth()->pose_world.x_m - start_x_m, 0.20, 0.02);
   std::vector<std::uint32_t> periods = session->tick_periods_us();
   ASSERT_GT(periods.size(), 50U);
-  std::nth_element(periods.begin(), periods.begin() + periods.size() / 2, periods.end());
-  // The median tick period is the robot's 10 ms; 1.5 ms covers the link wait's 1 ms rounding
-  // and a loaded machine's scheduling.
+  const auto middle = periods.begin() + static_cast<std::ptrdiff_t>(periods.size() / 2);
+  std::nth_element(periods.begin(), middle, periods.end());
+  // The median tick period is the robot's 10 ms; 1.5 ms covers a loaded machine's scheduling.
   EXPECT_NEAR(periods[periods.size() / 2], 10'000.0, 1'500.0);
   EXPECT_FALSE(session->wire_log().host_to_firmware.empty());
   EXPECT_TRUE(session->failure().empty()) << session->failure();

@@ -6,10 +6,11 @@ hil_add_gtest(hil_bench_platform_tests LABELS unit
     message_link_test.cpp
     protocol_platform_test.cpp
   LIBS hil::bench)
-# hilemu's control channel records and the real-time session's pacing (under a second).
+# hilemu's control channel records, the real-time session's pacing and the real-time clock's
+# waits (under a second).
 find_package(nlohmann_json REQUIRED)
 hil_add_gtest(hil_bench_platform_control_tests LABELS unit
-  SOURCES hilemu_control_test.cpp realtime_session_test.cpp
+  SOURCES hilemu_control_test.cpp realtime_session_test.cpp steady_clock_test.cpp
   LIBS hil::bench nlohmann_json::nlohmann_json)
 hil_add_gtest(hil_bench_platform_conformance_tests LABELS unit
   SOURCES conformance_test.cpp

@@ -46,8 +46,7 @@ TEST(RealtimeSessionUnit, TicksAreNeverCloserThanTheControlPeriodAndAreMeasured)
   EXPECT_GE(*std::min_element(periods.begin(), periods.end()), session.control_period_us());
   std::vector<std::uint32_t> sorted = periods;
   std::nth_element(sorted.begin(), sorted.begin() + 10, sorted.end());
-  // Median within 1.5 ms above the period: the link wait rounds up to whole milliseconds and a
-  // loaded machine wakes late now and then.
+  // Median within 1.5 ms above the period: a loaded machine wakes late now and then.
   EXPECT_LT(sorted[10], session.control_period_us() + 1'500U);
 }
 
