@@ -1,6 +1,7 @@
 #include "hil/emulator/plant.hpp"
 
 #include <algorithm>
+#include <bit>
 
 #include "adc.hpp"
 #include "battery.hpp"
@@ -53,26 +54,30 @@ struct Plant::Impl {
     return {wiring.connected, wiring.wheel, static_cast<double>(wiring.polarity) * reversal};
   }
 
-  // The faults the routes depend on. The bench writes faults between any two calls, so the
-  // routes are recomputed when these differ from the ones they were made for; doing it on every
-  // segment and every terminal reading was a tenth of the in-process loop (callgrind).
-  struct RoutingFaults {
-    std::array<std::uint8_t, firmware::kMotorPorts> port_permutation{};
-    std::array<bool, firmware::kMotorPorts> motor_reversed{};
-    std::array<bool, firmware::kMotorPorts> motor_dead{};
-    bool operator==(const RoutingFaults&) const = default;
-  };
+  // The faults the routes depend on, packed into one word: the bench writes faults between any
+  // two calls, so they are checked on every segment and terminal reading, and remaking the
+  // routes there each time was 6 % of the in-process loop (callgrind). A bool holds 0 or 1,
+  // so a reversal and a dead flag share their port's byte without loss.
+  static std::uint64_t routing_key(const PlantFaults& f) {
+    static_assert(sizeof f.port_permutation == 4 && sizeof f.motor_reversed == 4 &&
+                  sizeof f.motor_dead == 4);
+    const auto permutation = std::bit_cast<std::uint32_t>(f.port_permutation);
+    const auto reversed = std::bit_cast<std::uint32_t>(f.motor_reversed);
+    const auto dead = std::bit_cast<std::uint32_t>(f.motor_dead);
+    return (static_cast<std::uint64_t>(reversed | (dead << 1U)) << 32U) | permutation;
+  }
 
   void refresh_routes() {
-    const RoutingFaults routing{faults.port_permutation, faults.motor_reversed, faults.motor_dead};
-    if (!routes_made || routing != routed_faults) {
-      routed_faults = routing;
-      routes_made = true;
-      for (std::uint8_t each = 0; each < firmware::kMotorPorts; ++each) {
-        routes[each] = route(each);
-      }
-      inputs_routed = false;
+    const std::uint64_t key = routing_key(faults);
+    if (routes_made && key == routed_key) {
+      return;
     }
+    routed_key = key;
+    routes_made = true;
+    for (std::uint8_t port = 0; port < firmware::kMotorPorts; ++port) {
+      routes[port] = route(port);
+    }
+    inputs_routed = false;
   }
 
   // Applies the ports' bridge commands to the wheels they reach now, so a permutation fault
@@ -147,7 +152,7 @@ struct Plant::Impl {
   std::array<double, firmware::kMotorPorts> port_duty{};
   std::array<double, kMaxWheels> traction_impulse_n_s{};
   std::array<Route, firmware::kMotorPorts> routes{};
-  RoutingFaults routed_faults;
+  std::uint64_t routed_key = 0;
   bool routes_made = false;
   bool inputs_routed = false;
   Battery battery;
