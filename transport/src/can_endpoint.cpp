@@ -32,7 +32,7 @@ class CanEndpoint final : public Endpoint {
 
   [[nodiscard]] Medium medium() const noexcept override { return Medium::kCanFrames; }
   [[nodiscard]] const std::string& description() const noexcept override { return description_; }
-  Result<bool> wait_readable(std::chrono::milliseconds timeout) override;
+  Result<bool> wait_readable(std::chrono::microseconds timeout) override;
   Result<std::optional<protocol::CanFrame>> read_frame() override;
   Status write_frame(const protocol::CanFrame& frame, std::chrono::milliseconds timeout) override;
 
@@ -95,7 +95,7 @@ Error CanEndpoint::failure(const char* call, const boost::system::error_code& ec
   return Error{ErrorCode::kIo, description_ + ": " + call + ": " + ec.message()};
 }
 
-Result<bool> CanEndpoint::wait_readable(std::chrono::milliseconds timeout) {
+Result<bool> CanEndpoint::wait_readable(std::chrono::microseconds timeout) {
   return detail::wait_fd(socket_.native_handle(), POLLIN, timeout, description_);
 }
 

@@ -20,7 +20,7 @@ Error peer_closed(const std::string& description) {
 FdByteEndpoint::FdByteEndpoint(UniqueFd fd, std::string description, UniqueFd keep_open)
     : fd_(std::move(fd)), description_(std::move(description)), keep_open_(std::move(keep_open)) {}
 
-Result<bool> FdByteEndpoint::wait_readable(std::chrono::milliseconds timeout) {
+Result<bool> FdByteEndpoint::wait_readable(std::chrono::microseconds timeout) {
   return wait_fd(fd_.get(), POLLIN, timeout, description_);
 }
 

@@ -15,7 +15,7 @@ class FdByteEndpoint final : public Endpoint {
 
   [[nodiscard]] Medium medium() const noexcept override { return Medium::kByteStream; }
   [[nodiscard]] const std::string& description() const noexcept override { return description_; }
-  Result<bool> wait_readable(std::chrono::milliseconds timeout) override;
+  Result<bool> wait_readable(std::chrono::microseconds timeout) override;
   Result<std::size_t> read_bytes(std::span<std::uint8_t> out) override;
   Status write_bytes(std::span<const std::uint8_t> bytes,
                      std::chrono::milliseconds timeout) override;

@@ -9,7 +9,7 @@ namespace hil::transport::detail {
 
 // True when `fd` reports `events` (or a hangup/error, which the next I/O call reports) within
 // `timeout`; false when the time ran out. Signals do not extend the wait.
-Result<bool> wait_fd(int fd, short events, std::chrono::milliseconds timeout,
+Result<bool> wait_fd(int fd, short events, std::chrono::microseconds timeout,
                      const std::string& what);
 
 // "what: strerror" for operating-system failures nothing more specific explains.

@@ -31,7 +31,7 @@ class InprocEndpoint final : public Endpoint {
   [[nodiscard]] Medium medium() const noexcept override { return medium_; }
   [[nodiscard]] const std::string& description() const noexcept override { return description_; }
 
-  Result<bool> wait_readable(std::chrono::milliseconds) override {
+  Result<bool> wait_readable(std::chrono::microseconds) override {
     const bool has_input = std::visit([](const auto& queue) { return !queue.empty(); }, incoming());
     return has_input || !peer_open();
   }

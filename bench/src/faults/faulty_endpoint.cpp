@@ -134,9 +134,9 @@ std::optional<std::uint64_t> FaultyEndpoint::next_due_us() const {
   return earlier(serial_out_.next_delivery_us(), serial_in_.next_delivery_us());
 }
 
-transport::Result<bool> FaultyEndpoint::wait_readable(milliseconds timeout) {
+transport::Result<bool> FaultyEndpoint::wait_readable(std::chrono::microseconds timeout) {
   const std::uint64_t deadline_us =
-      now_us_() + static_cast<std::uint64_t>(std::max<milliseconds::rep>(timeout.count(), 0)) * 1000U;
+      now_us_() + static_cast<std::uint64_t>(std::max<std::chrono::microseconds::rep>(timeout.count(), 0));
   for (;;) {
     if (auto s = service(kFlushWriteTimeout); !s) {
       return s.error();
@@ -149,7 +149,7 @@ transport::Result<bool> FaultyEndpoint::wait_readable(milliseconds timeout) {
       return false;
     }
     const std::uint64_t wake_us = std::min(deadline_us, next_due_us().value_or(deadline_us));
-    const auto wait = milliseconds((wake_us - std::min(wake_us, now_us) + 999U) / 1000U);
+    const auto wait = std::chrono::microseconds(wake_us - std::min(wake_us, now_us));
     if (auto r = inner_->wait_readable(wait); !r) {
       return r.error();
     }

@@ -1,7 +1,5 @@
 #include "hil/bench/platform/clock.hpp"
 
-#include <thread>
-
 #include "hil/emulator/emulator.hpp"
 
 namespace hil::bench::platform {
@@ -20,19 +18,11 @@ void SteadyLinkClock::wait_until(std::uint64_t deadline_us) {
   if (now >= deadline_us) {
     return;
   }
-  // The endpoint waits in whole milliseconds: it gets the whole ones (rounding up overshot every
-  // deadline by up to 1 ms, the control loop's jitter), and a sleep ends the sub-millisecond
-  // rest on time. Data arriving in that rest waits for the deadline, under 1 ms later.
-  const auto whole_ms = static_cast<std::chrono::milliseconds::rep>((deadline_us - now) / 1000);
-  if (whole_ms > 0) {
-    const transport::Result<bool> readable =
-        endpoint_.wait_readable(std::chrono::milliseconds(whole_ms));
-    // A failed wait (peer closed) shows up at the next read, where it is reported with context.
-    if (!readable || *readable) {
-      return;
-    }
-  }
-  std::this_thread::sleep_until(start_ + std::chrono::microseconds(deadline_us));
+  // To the microsecond: a wait rounded up to whole milliseconds overshot every deadline by up to
+  // 1 ms, which was the control loop's jitter. A failed wait (peer closed) shows up at the next
+  // read, where it is reported with context.
+  (void)endpoint_.wait_readable(
+      std::chrono::microseconds(static_cast<std::chrono::microseconds::rep>(deadline_us - now)));
 }
 
 std::uint64_t EmulatorLinkClock::now_us() const { return emulator_.now_us(); }

@@ -48,7 +48,7 @@ void EmulatorEndpoint::collect() {
   }
 }
 
-transport::Result<bool> EmulatorEndpoint::wait_readable(std::chrono::milliseconds) {
+transport::Result<bool> EmulatorEndpoint::wait_readable(std::chrono::microseconds) {
   // Nothing can arrive while a lockstep caller waits: only a look.
   collect();
   return medium_ == transport::Medium::kByteStream ? read_offset_ < collected_.size()

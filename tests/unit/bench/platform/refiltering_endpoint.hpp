@@ -30,7 +30,7 @@ class RefilteringEndpoint final : public transport::Endpoint {
 
   [[nodiscard]] transport::Medium medium() const noexcept override { return inner_.medium(); }
   [[nodiscard]] const std::string& description() const noexcept override { return description_; }
-  transport::Result<bool> wait_readable(std::chrono::milliseconds timeout) override {
+  transport::Result<bool> wait_readable(std::chrono::microseconds timeout) override {
     return inner_.wait_readable(timeout);
   }
   transport::Status write_bytes(std::span<const std::uint8_t> bytes,

@@ -1,5 +1,5 @@
-// The real-time clock's waits: they end at the deadline, to well under the 1 ms granularity of
-// the endpoint's own wait, which the 100 Hz control loop's jitter budget (p99 < 2 ms) needs.
+// The real-time clock's waits: they end at the deadline, not at the next whole millisecond,
+// which the 100 Hz control loop's jitter budget (p99 < 2 ms) needs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +18,7 @@ TEST(SteadyLinkClock, AWaitOnAQuietLinkEndsAtItsDeadlineNotAtTheNextWholeMillise
   SteadyLinkClock clock(*pty->master);  // nobody writes: every wait runs to its deadline
   std::vector<std::uint64_t> overshoot_us;
   for (int i = 0; i < 10; ++i) {
-    // 1.3 ms: a whole millisecond on the endpoint plus a remainder it cannot wait for itself.
+    // 1.3 ms: a whole millisecond plus a remainder a millisecond wait cannot end on.
     const std::uint64_t deadline_us = clock.now_us() + 1'300;
     clock.wait_until(deadline_us);
     const std::uint64_t woke_us = clock.now_us();

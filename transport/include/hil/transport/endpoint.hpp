@@ -29,7 +29,8 @@ class Endpoint {
   [[nodiscard]] virtual const std::string& description() const noexcept = 0;
 
   // Waits at most `timeout` (zero: just looks) until a read would return data; true if it would.
-  virtual Result<bool> wait_readable(std::chrono::milliseconds timeout) = 0;
+  // Microseconds, so a real-time loop can wait to its deadline (milliseconds convert to it).
+  virtual Result<bool> wait_readable(std::chrono::microseconds timeout) = 0;
 
   // Byte-stream links. Reads never wait: they return what has arrived, 0 bytes if nothing has.
   // Writes send all of `bytes` within `timeout` or fail with kTimeout.

@@ -9,7 +9,7 @@
 // real link (monotonic_clock_from_now()). The endpoint has no thread: delayed units reach the
 // real endpoint during the next call on this endpoint, and wait_readable() wakes up in time for
 // the next due unit of either direction, so a control loop that waits on it every tick keeps
-// delays accurate to the real endpoint's wait granularity (1 ms).
+// delays accurate to the real endpoint's wait (microseconds, plus the scheduler's wake-up).
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -42,7 +42,7 @@ class FaultyEndpoint final : public transport::Endpoint {
 
   [[nodiscard]] transport::Medium medium() const noexcept override;
   [[nodiscard]] const std::string& description() const noexcept override;
-  transport::Result<bool> wait_readable(std::chrono::milliseconds timeout) override;
+  transport::Result<bool> wait_readable(std::chrono::microseconds timeout) override;
   transport::Result<std::size_t> read_bytes(std::span<std::uint8_t> out) override;
   transport::Status write_bytes(std::span<const std::uint8_t> bytes,
                                 std::chrono::milliseconds timeout) override;

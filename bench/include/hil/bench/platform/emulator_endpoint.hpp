@@ -29,7 +29,7 @@ class EmulatorEndpoint final : public transport::Endpoint {
 
   [[nodiscard]] transport::Medium medium() const noexcept override { return medium_; }
   [[nodiscard]] const std::string& description() const noexcept override { return description_; }
-  transport::Result<bool> wait_readable(std::chrono::milliseconds timeout) override;
+  transport::Result<bool> wait_readable(std::chrono::microseconds timeout) override;
   transport::Result<std::size_t> read_bytes(std::span<std::uint8_t> out) override;
   transport::Status write_bytes(std::span<const std::uint8_t> bytes,
                                 std::chrono::milliseconds timeout) override;

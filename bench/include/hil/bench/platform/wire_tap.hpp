@@ -20,7 +20,7 @@ class WireTap final : public transport::Endpoint {
   [[nodiscard]] const std::string& description() const noexcept override {
     return inner_->description();
   }
-  transport::Result<bool> wait_readable(std::chrono::milliseconds timeout) override {
+  transport::Result<bool> wait_readable(std::chrono::microseconds timeout) override {
     return inner_->wait_readable(timeout);
   }
   transport::Result<std::size_t> read_bytes(std::span<std::uint8_t> out) override;
