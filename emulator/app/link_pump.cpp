@@ -49,8 +49,18 @@ transport::Status LinkPump::receive_frames(Emulator& emulator) {
 transport::Status LinkPump::transmit_bytes(Emulator& emulator) {
   outgoing_.clear();
   emulator.host_read_serial(outgoing_);
-  if (outgoing_.empty()) return transport::Done{};
-  return count_drop(endpoint_.write_bytes(outgoing_, kNoWait));
+  // The firmware writes whole frames, so this pass's output is dropped whole while an older
+  // tail still waits: the stream the host reads never holds a cut frame.
+  if (unsent_.empty()) {
+    unsent_.swap(outgoing_);
+  } else if (!outgoing_.empty()) {
+    ++dropped_;
+  }
+  if (unsent_.empty()) return transport::Done{};
+  const transport::Result<std::size_t> taken = endpoint_.write_some(unsent_);
+  if (!taken) return taken.error();
+  unsent_.erase(unsent_.begin(), unsent_.begin() + static_cast<std::ptrdiff_t>(*taken));
+  return transport::Done{};
 }
 
 transport::Status LinkPump::transmit_frames(Emulator& emulator) {

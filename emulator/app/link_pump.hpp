@@ -4,7 +4,9 @@
 // the timing. Output the endpoint will not take now (no client reading a pty, a serial line
 // slower than the telemetry, a full CAN queue) is dropped and counted, as a real board's UART or
 // CAN controller drops it, so hilemu never grows without bound; the host's deframer or rolling
-// counter sees the loss.
+// counter sees the loss. Serial output is dropped in whole frames: the tail of a write the
+// endpoint took only in part goes out first on the next pass, since a cut frame would reach the
+// host as a CRC error, a fault the link does not have.
 #include <cstdint>
 #include <vector>
 
@@ -26,7 +28,7 @@ class LinkPump {
   transport::Status receive(Emulator& emulator);
   transport::Status transmit(Emulator& emulator);
 
-  // Serial writes or CAN frames the endpoint did not take in full.
+  // Serial output (the frames of one pass) or CAN frames the endpoint had no room for.
   [[nodiscard]] std::uint64_t dropped() const { return dropped_; }
 
  private:
@@ -39,6 +41,7 @@ class LinkPump {
 
   transport::Endpoint& endpoint_;
   std::vector<std::uint8_t> outgoing_;
+  std::vector<std::uint8_t> unsent_;  // the tail of a partial write, sent before anything new
   std::uint64_t dropped_ = 0;
 };
 

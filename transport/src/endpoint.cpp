@@ -21,6 +21,13 @@ Status Endpoint::write_bytes(std::span<const std::uint8_t>, std::chrono::millise
   return wrong_medium(*this, "write_bytes");
 }
 
+Result<std::size_t> Endpoint::write_some(std::span<const std::uint8_t> bytes) {
+  if (Status written = write_bytes(bytes, std::chrono::milliseconds{0}); !written) {
+    return written.error();
+  }
+  return bytes.size();
+}
+
 Result<std::optional<protocol::CanFrame>> Endpoint::read_frame() {
   return wrong_medium(*this, "read_frame");
 }

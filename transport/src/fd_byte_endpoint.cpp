@@ -38,20 +38,28 @@ Result<std::size_t> FdByteEndpoint::read_bytes(std::span<std::uint8_t> out) {
   }
 }
 
+Result<std::size_t> FdByteEndpoint::write_some(std::span<const std::uint8_t> bytes) {
+  if (bytes.empty()) return std::size_t{0};
+  for (;;) {
+    const ssize_t sent = ::write(fd_.get(), bytes.data(), bytes.size());
+    if (sent >= 0) return static_cast<std::size_t>(sent);
+    if (errno == EINTR) continue;
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return std::size_t{0};
+    if (errno == EIO) return peer_closed(description_);
+    return os_error(description_ + ": write", errno);
+  }
+}
+
 Status FdByteEndpoint::write_bytes(std::span<const std::uint8_t> bytes,
                                    std::chrono::milliseconds timeout) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + timeout;
   while (!bytes.empty()) {
-    const ssize_t sent = ::write(fd_.get(), bytes.data(), bytes.size());
-    if (sent > 0) {
-      bytes = bytes.subspan(static_cast<std::size_t>(sent));
+    const Result<std::size_t> sent = write_some(bytes);
+    if (!sent) return sent.error();
+    if (*sent > 0) {
+      bytes = bytes.subspan(*sent);
       continue;
-    }
-    if (sent < 0 && errno == EINTR) continue;
-    if (sent < 0 && errno == EIO) return peer_closed(description_);
-    if (sent < 0 && errno != EAGAIN && errno != EWOULDBLOCK) {
-      return os_error(description_ + ": write", errno);
     }
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());

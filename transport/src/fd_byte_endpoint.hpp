@@ -19,6 +19,7 @@ class FdByteEndpoint final : public Endpoint {
   Result<std::size_t> read_bytes(std::span<std::uint8_t> out) override;
   Status write_bytes(std::span<const std::uint8_t> bytes,
                      std::chrono::milliseconds timeout) override;
+  Result<std::size_t> write_some(std::span<const std::uint8_t> bytes) override;
 
  private:
   UniqueFd fd_;

@@ -67,6 +67,7 @@ class PtyClient {
   }
 
   std::uint32_t rejected() const { return deframer_.counters().rejected(); }
+  std::uint32_t frames_lost() const { return deframer_.counters().frames_lost; }
 
   ReceivedLog log;
 
@@ -121,6 +122,18 @@ TEST_F(HilemuPtyTest, TelemetryArrivesAtTheSpecifiedRates) {
   expect_handshake(*client_, 4);
   expect_specified_rates(measure_telemetry_rates(*client_, milliseconds(2000)));
   EXPECT_EQ(client_->rejected(), 0U);
+}
+
+// A host that stops reading (held off the CPU, a debugger) fills the pty, and hilemu must drop
+// output: in whole frames, which the host counts as lost by their sequence numbers, never as a
+// cut frame the host would count as a CRC error the link does not have.
+TEST_F(HilemuPtyTest, AHostThatStopsReadingLosesWholeFramesNeverCutOnes) {
+  expect_handshake(*client_, 4);
+  // About 13 kB/s of telemetry; Linux buffers up to 64 kB in a pty: 8 s overfill it.
+  std::this_thread::sleep_for(milliseconds(8000));
+  client_->pump(milliseconds(500));
+  EXPECT_GT(client_->frames_lost(), 0U) << "the pty never filled, so nothing was dropped";
+  EXPECT_EQ(client_->rejected(), 0U) << "a frame reached the host cut short";
 }
 
 TEST_F(HilemuPtyTest, WatchdogTripsAfterTheClientGoesSilent) {

@@ -1,7 +1,8 @@
 #pragma once
 // A synthetic but plausible run for the tests of traces and reports: a mecanum robot drives
 // 0.5 m forward, turns 90 degrees left, drives 0.4 m and strafes 0.3 m right, with two faults,
-// over a serial link. The scenario runner does not exist yet, so this stands in for what it will produce.
+// over a serial link. Built by hand rather than run, so the trace and report tests control every
+// value they check (faults at known times, a known failure) without depending on the physics.
 #include <cstdint>
 
 #include "hil/bench/trace/trace.hpp"

@@ -37,6 +37,10 @@ class Endpoint {
   virtual Result<std::size_t> read_bytes(std::span<std::uint8_t> out);
   virtual Status write_bytes(std::span<const std::uint8_t> bytes,
                              std::chrono::milliseconds timeout);
+  // Takes what the link accepts now, without waiting, and says how many bytes that was, so a
+  // writer that must not stall can keep the rest instead of cutting a frame. The default suits
+  // links whose writes never wait (in memory): all of `bytes` or an error.
+  virtual Result<std::size_t> write_some(std::span<const std::uint8_t> bytes);
 
   // CAN-frame links. Reads never wait: no value when no frame has arrived.
   virtual Result<std::optional<protocol::CanFrame>> read_frame();
