@@ -6,16 +6,12 @@
 
 namespace hil::bench::platform {
 
-namespace {
-
-void append_frame(std::vector<std::uint8_t>& log, const protocol::CanFrame& frame) {
+void append_wire_frame(std::vector<std::uint8_t>& log, const protocol::CanFrame& frame) {
   log.push_back(static_cast<std::uint8_t>(frame.id & 0xFFU));
   log.push_back(static_cast<std::uint8_t>(frame.id >> 8U));
   log.push_back(frame.len);
   log.insert(log.end(), frame.data, frame.data + std::min<std::uint8_t>(frame.len, 8));
 }
-
-}  // namespace
 
 EmulatorEndpoint::EmulatorEndpoint(emulator::Emulator& emulator, transport::Medium medium,
                                    bool log_wire)
@@ -42,7 +38,7 @@ void EmulatorEndpoint::collect() {
   protocol::CanFrame frame;
   while (emulator_.host_receive_can(frame)) {
     if (log_wire_) {
-      append_frame(log_.firmware_to_host, frame);
+      append_wire_frame(log_.firmware_to_host, frame);
     }
     frames_.push_back(frame);
   }
@@ -97,7 +93,7 @@ transport::Status EmulatorEndpoint::write_frame(const protocol::CanFrame& frame,
     return Endpoint::write_frame(frame, timeout);
   }
   if (log_wire_) {
-    append_frame(log_.host_to_firmware, frame);
+    append_wire_frame(log_.host_to_firmware, frame);
   }
   emulator_.host_send_can(frame);
   return transport::Done{};

@@ -1,15 +1,6 @@
 #include "hil/bench/platform/wire_tap.hpp"
 
-#include <algorithm>
-
 namespace hil::bench::platform {
-
-void append_wire_frame(std::vector<std::uint8_t>& log, const protocol::CanFrame& frame) {
-  log.push_back(static_cast<std::uint8_t>(frame.id & 0xFFU));
-  log.push_back(static_cast<std::uint8_t>(frame.id >> 8U));
-  log.push_back(frame.len);
-  log.insert(log.end(), frame.data, frame.data + std::min<std::uint8_t>(frame.len, 8));
-}
 
 transport::Result<std::size_t> WireTap::read_bytes(std::span<std::uint8_t> out) {
   auto got = inner_->read_bytes(out);

@@ -177,14 +177,22 @@ Result<std::uint64_t> write_trace_directory(const std::filesystem::path& directo
   return trace_hash(*files);
 }
 
-Result<Trace> read_trace_directory(const std::filesystem::path& directory,
-                                   const CandumpCodec& candump) {
-  const std::filesystem::path manifest_path = directory / kManifestFileName;
+namespace {
+
+Result<Manifest> read_manifest(const std::filesystem::path& manifest_path) {
   auto manifest_text = read_whole_file(manifest_path);
   if (!manifest_text) {
     return manifest_text.error();
   }
-  auto manifest = parse_manifest(*manifest_text, manifest_path.string());
+  return parse_manifest(*manifest_text, manifest_path.string());
+}
+
+}  // namespace
+
+Result<Trace> read_trace_directory(const std::filesystem::path& directory,
+                                   const CandumpCodec& candump) {
+  const std::filesystem::path manifest_path = directory / kManifestFileName;
+  auto manifest = read_manifest(manifest_path);
   if (!manifest) {
     return manifest.error();
   }
@@ -228,12 +236,7 @@ Result<Trace> read_trace_directory(const std::filesystem::path& directory,
 }
 
 Result<std::uint64_t> read_trace_hash(const std::filesystem::path& directory) {
-  const std::filesystem::path manifest_path = directory / kManifestFileName;
-  auto manifest_text = read_whole_file(manifest_path);
-  if (!manifest_text) {
-    return manifest_text.error();
-  }
-  auto manifest = parse_manifest(*manifest_text, manifest_path.string());
+  auto manifest = read_manifest(directory / kManifestFileName);
   if (!manifest) {
     return manifest.error();
   }

@@ -1,7 +1,4 @@
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 
 #include "firmware_flags.hpp"
@@ -162,14 +159,6 @@ std::optional<std::string> plant_faults_without_plant(const Scenario& scenario, 
 
 // The scenario's map file as the loader resolved it, for a spawned hilemu; empty: the plant
 // file's own map. (The loaded scenario keeps the map, not its file.)
-std::string map_file_of(const Scenario& scenario) {
-  const YAML::Node root = YAML::LoadFile(scenario.file);
-  if (!root["map"]) return {};
-  return (std::filesystem::path(scenario.file).parent_path() / root["map"].as<std::string>())
-      .lexically_normal()
-      .string();
-}
-
 transport::Result<std::unique_ptr<platform::RunSession>> open_session(
     const Scenario& scenario, const std::string& link, const platform::InprocSessionConfig& config) {
   if (link == kInprocLink) return std::unique_ptr<platform::RunSession>(
@@ -178,7 +167,7 @@ transport::Result<std::unique_ptr<platform::RunSession>> open_session(
   request.link_spec = link;
   request.emulator = config;
   request.plant_file = scenario.plant.source;
-  request.map_file = map_file_of(scenario);
+  request.map_file = scenario.map_file;
   auto opened = platform::open_realtime_session(request);
   if (!opened) return opened.error();
   return std::unique_ptr<platform::RunSession>(std::move(opened).value());

@@ -85,7 +85,8 @@ Scenario parse_root(Fields& root, const std::string& base_dir, const std::string
                                    [](const std::string& p) { return emulator::load_plant_config(p); });
   check_robot_matches_plant(root, scenario);
   if (root.has("map")) {
-    scenario.plant.map = load_referenced(root, "map", resolve(base_dir, root.text("map")),
+    scenario.map_file = resolve(base_dir, root.text("map"));
+    scenario.plant.map = load_referenced(root, "map", scenario.map_file,
                                          [](const std::string& p) {
                                            return emulator::plant::load_map_config(p);
                                          });

@@ -35,6 +35,9 @@ TEST(ScenarioFile, ValidFileLoadsWithUnitsConverted) {
   EXPECT_TRUE(s.plant.wiring[1].connected);
   EXPECT_EQ(s.plant.wiring[1].polarity, -1);
   EXPECT_TRUE(s.expect.mission_succeeds.value_or(false));
+  // The map as a spawned hilemu is given it: resolved against the scenario's directory.
+  EXPECT_EQ(s.map_file,
+            (std::filesystem::path(HIL_SOURCE_DIR) / "fixtures/maps/open_floor.yaml").lexically_normal());
 }
 
 TEST(ScenarioFile, EveryBundledScenarioLoads) {

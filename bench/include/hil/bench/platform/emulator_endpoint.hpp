@@ -23,6 +23,9 @@ struct WireLog {
   std::vector<std::uint8_t> firmware_to_host;
 };
 
+// One CAN frame appended to a wire log in the flattened layout.
+void append_wire_frame(std::vector<std::uint8_t>& log, const protocol::CanFrame& frame);
+
 class EmulatorEndpoint final : public transport::Endpoint {
  public:
   EmulatorEndpoint(emulator::Emulator& emulator, transport::Medium medium, bool log_wire = false);

@@ -9,9 +9,6 @@
 
 namespace hil::bench::platform {
 
-// One CAN frame appended to a wire log in the flattened layout.
-void append_wire_frame(std::vector<std::uint8_t>& log, const protocol::CanFrame& frame);
-
 class WireTap final : public transport::Endpoint {
  public:
   explicit WireTap(std::unique_ptr<transport::Endpoint> inner) : inner_(std::move(inner)) {}

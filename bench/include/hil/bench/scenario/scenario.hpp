@@ -101,6 +101,8 @@ struct Scenario {
   std::string description;
   std::string robot_file;  // as written in the scenario, for traces
   std::string plant_file;
+  // The scenario's own map, resolved (a spawned hilemu loads it); empty: the plant file's map.
+  std::string map_file;
   stack::RobotConfig robot;
   emulator::PlantConfig plant;
   emulator::firmware::FirmwareConfig firmware;
