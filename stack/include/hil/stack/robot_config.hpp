@@ -1,7 +1,7 @@
 #pragma once
 
 // The robot definition as the stack consumes it. Defaults are the reference stack's
-// (shared/reference/stack.md); the YAML loader (robot_file.hpp) fills this from a robot file.
+// (docs/motion-stack.md); the YAML loader (robot_file.hpp) fills this from a robot file.
 
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-# A mecanum robot matching the real figures of shared/reference/firmware.md (wheel radius
+# A mecanum robot matching the real figures of docs/firmware-reference.md (wheel radius
 # 37.5 mm, about 0.0031 rad/s per BEMF count, about 1400 counts at 85 % PWM). Every key, unit and
 # default, and where each number comes from: docs/plant-file.md.
 physics_step_us: 1000

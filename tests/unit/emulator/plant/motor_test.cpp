@@ -1,4 +1,4 @@
-// DC motor, battery and BEMF figures of the plant against shared/reference/firmware.md, on a
+// DC motor, battery and BEMF figures of the plant against docs/firmware-reference.md, on a
 // stand (wheels lifted, no load) with the firmware's measurement windows.
 #include <gtest/gtest.h>
 
