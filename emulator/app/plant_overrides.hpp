@@ -1,7 +1,7 @@
 #pragma once
 // What hilemu's command line changes on top of the plant file, as a scenario does on top of its
 // plant: another map (`--map FILE`) and the wiring replaced as a whole (`--wire PORT:WHEEL` or
-// `--wire PORT:WHEEL:reversed`, repeated, wheels by index in the seed's order: differential
+// `--wire PORT:WHEEL:reversed`, repeated, wheels by index in the stack's wheel order: differential
 // left, right; mecanum front-left, front-right, back-left, back-right).
 #include <string>
 #include <vector>

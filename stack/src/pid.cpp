@@ -39,7 +39,7 @@ double AxisController::update(double reference, double measured, double dt_s) {
   }
   previous_measured_ = measured;
   primed_ = true;
-  constexpr double kAccelerationReference = 0.0;  // the seed's stack has no acceleration plan
+  constexpr double kAccelerationReference = 0.0;  // the motion layer plans no acceleration
   return gains_.ks * sign_of(reference) + gains_.kv * reference +
          gains_.ka * kAccelerationReference + gains_.kp * error + gains_.ki * integral_ -
          gains_.kd * filtered_derivative_;

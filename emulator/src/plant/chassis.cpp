@@ -35,7 +35,7 @@ std::array<WheelMount, kMaxWheels> wheel_mounts(const ChassisConfig& chassis) {
   }
   // X-configuration rollers: the axis the wheel can push along is at -45 deg (CCW from
   // forward) on front-left and back-right, +45 deg on front-right and back-left, which gives
-  // the seed's inverse kinematics w_fl = (vx + vy_right - L wz) / r and so on.
+  // the stack's inverse kinematics w_fl = (vx + vy_right - L wz) / r and so on.
   const double half_base_m = chassis.wheelbase_m / 2.0;
   const double diagonal = std::numbers::sqrt2 / 2.0;
   const double normal_n = weight_n / 4.0;

@@ -1,5 +1,5 @@
-// The seed's inverse and forward formulas as numeric tables, for both drivetrains, plus the
-// wheel sign patterns and the seed's debugging heuristics.
+// The inverse and forward formulas of docs/motion-stack.md as numeric tables, for both
+// drivetrains, plus the wheel sign patterns and its debugging heuristics.
 
 #include "hil/stack/kinematics.hpp"
 

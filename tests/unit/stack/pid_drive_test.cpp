@@ -1,5 +1,5 @@
 // The feedback blocks: the motion PID (clamps, dead-band, filtered derivative) and the drive
-// layer's axis controllers with the seed's feed-forward + PID structure.
+// layer's axis controllers with the feed-forward + PID structure of docs/motion-stack.md.
 
 #include <gtest/gtest.h>
 

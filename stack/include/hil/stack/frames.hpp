@@ -2,9 +2,9 @@
 
 // Frame conventions of the whole stack, in one place.
 //
-// Body frame (the seed's chassis convention): vx forward, vy positive to the robot's RIGHT, wz
-// counter-clockwise positive. That triple is not right-handed, so every conversion between body
-// and world goes through body_to_world()/world_to_body() below and nowhere else.
+// Body frame (docs/motion-stack.md's chassis convention): vx forward, vy positive to the robot's
+// RIGHT, wz counter-clockwise positive. That triple is not right-handed, so every conversion
+// between body and world goes through body_to_world()/world_to_body() below and nowhere else.
 //
 // World frame: x along the robot's forward direction at odometry reset, y to its LEFT, heading
 // counter-clockwise positive (a conventional right-handed map frame). A robot facing +x world that

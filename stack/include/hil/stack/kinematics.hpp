@@ -1,6 +1,6 @@
 #pragma once
 
-// Chassis <-> wheel transforms, exactly the seed's formulas. Wheel order is fixed:
+// Chassis <-> wheel transforms, exactly the formulas of docs/motion-stack.md. Wheel order is fixed:
 // differential {left, right}; mecanum {front-left, front-right, back-left, back-right}.
 
 #include <Eigen/Core>

@@ -22,9 +22,9 @@ class Pid {
   bool primed_ = false;
 };
 
-// One drive-layer axis, the seed's structure: feed-forward plus PID, derivative on the filtered
-// measurement (so setpoint steps do not kick). Its output is a corrected chassis velocity, not an
-// actuator command, so it has no saturation of its own.
+// One drive-layer axis, the structure of docs/motion-stack.md: feed-forward plus PID, derivative
+// on the filtered measurement (so setpoint steps do not kick). Its output is a corrected chassis
+// velocity, not an actuator command, so it has no saturation of its own.
 class AxisController {
  public:
   explicit AxisController(const AxisGains& gains) : gains_(gains) {}

@@ -16,7 +16,7 @@ enum class Drivetrain : std::uint8_t { differential, mecanum };
 struct Geometry {
   Drivetrain drivetrain = Drivetrain::mecanum;
   double wheel_radius_m = 0.0375;
-  // Differential: left-right wheel spacing (the seed's name). Mecanum: front-to-back.
+  // Differential: left-right wheel spacing (docs/motion-stack.md's name). Mecanum: front-to-back.
   double wheelbase_m = 0.0;
   double track_width_m = 0.0;  // mecanum only: left-to-right
 };

@@ -80,7 +80,8 @@ class DrivenEmulator : public ::testing::Test {
 
 TEST_F(DrivenEmulator, HeldInResetIsSilentLetsTheMotorsCoastAndBootsFreshWhenReleased) {
   drive();
-  // 600 counts/s is about 1.9 rad/s at the wheel (0.0031 rad/s per count, firmware.md).
+  // 600 counts/s is about 1.9 rad/s at the wheel (0.0031 rad/s per count,
+  // docs/firmware-reference.md).
   ASSERT_GT(slowest_wheel_rad_s(), 1.0);
   (void)take_sent();
 

@@ -1,4 +1,5 @@
-// The BEMF signal chain and the velocity PID in isolation: the numbers of reference/firmware.md.
+// The BEMF signal chain and the velocity PID in isolation: the numbers of
+// docs/firmware-reference.md.
 #include <gtest/gtest.h>
 
 #include "hil/emulator/firmware/bemf_filter.hpp"

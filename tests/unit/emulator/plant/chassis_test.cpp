@@ -1,4 +1,4 @@
-// The Box2D chassis: straight driving, mecanum strafing, the wiring mistakes the seed's
+// The Box2D chassis: straight driving, mecanum strafing, the wiring mistakes docs/motion-stack.md's
 // debugging heuristics describe, walls, low-friction floor and the floor/bumper sensors.
 #include <gtest/gtest.h>
 

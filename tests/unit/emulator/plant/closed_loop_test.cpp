@@ -84,11 +84,12 @@ TEST(ClosedLoop, VelocityStepSettlesOnTheTargetSpeed) {
   const double target_rad_s = kTargetCounts * 0.0031;
   const double final_rad_s = mean_of(wheel, wheel.size() - 100);
   EXPECT_NEAR(final_rad_s, target_rad_s, target_rad_s * 0.03);
-  // firmware.md gives the PID (Kp 1.22, Ki 9/s on BEMF counts, 200 Hz sample-and-hold, median
-  // of 3, IIR 0.2) but no measured step, so these bands pin the model's response as a
-  // regression check: the saturated start reaches 90 % within 40 ms; the measurement lag costs
-  // phase, so the first peak overshoots (by under 35 %) and undershoots; the integral (9/s,
-  // slow next to the 31 ms motor) then brings it within 5 % by 300 ms to stay.
+  // docs/firmware-reference.md gives the PID (Kp 1.22, Ki 9/s on BEMF counts, 200 Hz
+  // sample-and-hold, median of 3, IIR 0.2) but no measured step, so these bands pin the
+  // model's response as a regression check: the saturated start reaches 90 % within 40 ms;
+  // the measurement lag costs phase, so the first peak overshoots (by under 35 %) and
+  // undershoots; the integral (9/s, slow next to the 31 ms motor) then brings it within 5 %
+  // by 300 ms to stay.
   const auto first_90 = std::find_if(wheel.begin(), wheel.end(), [&](double w) { return w > 0.9 * final_rad_s; });
   EXPECT_LT((first_90 - wheel.begin() + 1) * 5, 40);
   const double peak_rad_s = *std::max_element(wheel.begin(), wheel.end());
@@ -121,11 +122,12 @@ double top_speed_m_s(bool speed_mode) {
 TEST(SpeedMode, TopSpeedIsEightToTwelvePercentAboveTheClosedLoopMaximum) {
   const double closed_loop_m_s = top_speed_m_s(false);
   const double speed_mode_m_s = top_speed_m_s(true);
-  // firmware.md: robot top speeds 0.21-0.24 m/s; the closed-loop maximum sits just under.
+  // docs/firmware-reference.md: robot top speeds 0.21-0.24 m/s; the closed-loop maximum sits
+  // just under.
   EXPECT_GT(closed_loop_m_s, 0.18);
   EXPECT_LT(speed_mode_m_s, 0.24);
   const double gain = speed_mode_m_s / closed_loop_m_s - 1.0;
-  EXPECT_GE(gain, 0.08);  // the acceptance band around firmware.md's "about 10 %"
+  EXPECT_GE(gain, 0.08);  // the acceptance band around the reference's "about 10 %"
   EXPECT_LE(gain, 0.12);
 }
 

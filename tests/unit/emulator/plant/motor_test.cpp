@@ -21,8 +21,8 @@ double no_load_speed(double percent) {
 }
 
 TEST(MotorNoLoad, WheelSpeedAgainstPwmMatchesRealFigures) {
-  // firmware.md: wheel 0.8-4.4 rad/s over 20-85 % PWM. 5 %: the real motors differ by ~4 %
-  // from each other, so a fit inside that spread is as close as the data allows.
+  // firmware-reference.md: wheel 0.8-4.4 rad/s over 20-85 % PWM. 5 %: the real motors differ by
+  // ~4 % from each other, so a fit inside that spread is as close as the data allows.
   EXPECT_NEAR(no_load_speed(20.0), 0.8, 0.8 * 0.05);
   EXPECT_NEAR(no_load_speed(85.0), 4.4, 4.4 * 0.05);
   // Speed is linear in PWM between those points (the real fit had R^2 0.999): 2 % of mid-speed.
@@ -45,9 +45,9 @@ TEST(BemfSensing, CountsPerWheelSpeedMatchRealCalibration) {
   const auto at_85 = drive_all(fast, 340, kSettleSlots + kAverageSlots, kSettleSlots);
   const double rad_s_per_count = (at_85.mean_wheel0_rad_s - at_20.mean_wheel0_rad_s) /
                                  (at_85.mean_raw_counts - at_20.mean_raw_counts);
-  // firmware.md: 0.0031-0.0032 rad/s per count; 3 % spans that range plus quantisation.
+  // firmware-reference.md: 0.0031-0.0032 rad/s per count; 3 % spans that range plus quantisation.
   EXPECT_NEAR(rad_s_per_count, 0.0031, 0.0031 * 0.03);
-  // firmware.md: ~1400 counts at 85 %; 5 % is the motor-to-motor spread.
+  // firmware-reference.md: ~1400 counts at 85 %; 5 % is the motor-to-motor spread.
   EXPECT_NEAR(at_85.mean_raw_counts - offset_counts, 1400.0, 70.0);
   // The standstill offset is drawn from the configured 20-40 counts.
   EXPECT_GE(offset_counts, 19.0);
@@ -56,7 +56,7 @@ TEST(BemfSensing, CountsPerWheelSpeedMatchRealCalibration) {
 
 TEST(MotorNoLoad, NoMeasurementWindowsGiveAboutTenPercentMoreTopSpeed) {
   // The plant half of the Speed Mode claim: the same full duty without the firmware's coast
-  // windows. firmware.md: "about 10 %"; the acceptance band is 8-12 %.
+  // windows. firmware-reference.md: "about 10 %"; the acceptance band is 8-12 %.
   Plant windows(stand_config(), 5);
   const double with_windows =
       drive_all(windows, firmware::kMaxDutyCounts, kSettleSlots + kAverageSlots, kSettleSlots).mean_wheel0_rad_s;

@@ -12,7 +12,7 @@
 
 namespace hil::bench::platform {
 
-// Host percent maps x4 onto the PWM compare value (reference/firmware.md), 399 = 99.75 %.
+// Host percent maps x4 onto the PWM compare value (docs/firmware-reference.md), 399 = 99.75 %.
 inline constexpr double kDutyCountsPerPercent = 4.0;
 inline constexpr std::int16_t kMaxDutyCounts = 399;
 inline constexpr std::int16_t kMaxBemfCounts = 2000;

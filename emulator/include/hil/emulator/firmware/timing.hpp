@@ -1,5 +1,5 @@
 #pragma once
-// Timer periods of the real firmware (reference/firmware.md) and wrap-safe comparison of the
+// Timer periods of the real firmware (docs/firmware-reference.md) and wrap-safe comparison of the
 // 32-bit microsecond counter.
 #include <cstdint>
 

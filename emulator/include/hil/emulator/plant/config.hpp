@@ -67,7 +67,7 @@ struct ChassisConfig {
   double width_m = 0.20;
   double wheel_radius_m = 0.0375;
   double wheelbase_m = 0.16;           // mecanum: front-back axle spacing; differential: unused
-  double track_width_m = 0.18;         // left-right wheel spacing (the seed's differential "wheelbase")
+  double track_width_m = 0.18;         // left-right wheel spacing (the differential wheelbase)
   double friction_coefficient = 0.9;   // tyre on floor
   double slip_speed_m_s = 0.02;        // slip at which full friction is reached
   double drive_load_fraction = 0.8;    // differential: share of the weight on the driven wheels
