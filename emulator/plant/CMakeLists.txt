@@ -1,26 +1,31 @@
-# hil_emulator: the plant (motors, battery, sensing, IMU, Box2D chassis, map and plant files).
-# The firmware helper adds the assembly (plant + firmware core + clock + links) through
-# emulator/src/assembly.cmake, which appends its sources to this target.
+# hil_plant: the emulated robot the firmware drives (motors, battery, sensing, IMU, Box2D chassis,
+# map and plant files). It implements the firmware's hardware boundary and sees nothing else of
+# the firmware: the core's sources are not part of it.
 find_package(box2d REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-set(plant_src ${PROJECT_SOURCE_DIR}/emulator/src/plant)
-add_library(hil_emulator STATIC
-  ${plant_src}/bemf_sense.cpp
-  ${plant_src}/chassis.cpp
-  ${plant_src}/config_loader.cpp
-  ${plant_src}/drive_unit.cpp
-  ${plant_src}/floor_sensors.cpp
-  ${plant_src}/imu_model.cpp
-  ${plant_src}/map_loader.cpp
-  ${plant_src}/plant.cpp
-  ${plant_src}/yaml_section.cpp
+add_library(hil_plant STATIC
+  src/bemf_sense.cpp
+  src/chassis.cpp
+  src/config_loader.cpp
+  src/drive_unit.cpp
+  src/floor_sensors.cpp
+  src/imu_model.cpp
+  src/map_loader.cpp
+  src/plant.cpp
+  src/yaml_section.cpp
 )
-add_library(hil::emulator ALIAS hil_emulator)
-target_include_directories(hil_emulator
-  PUBLIC ${PROJECT_SOURCE_DIR}/emulator/include
-  PRIVATE ${plant_src})
-target_link_libraries(hil_emulator PUBLIC hil_firmware PRIVATE box2d::box2d yaml-cpp)
-hil_target_options(hil_emulator)
+add_library(hil::plant ALIAS hil_plant)
+target_include_directories(hil_plant
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hil_plant PUBLIC hil::firmware_hardware PRIVATE box2d::box2d yaml-cpp)
+hil_target_options(hil_plant)
 
-include(${PROJECT_SOURCE_DIR}/emulator/src/assembly.cmake OPTIONAL)
+# The no-op Box2D profiling timer: nothing references it, so as a member of the static library
+# the linker would never pull it in. As an object on the link line of every executable that
+# links hil_plant (hilemu, hilbench, the tests), it replaces libbox2d's timer in all of them.
+add_library(hil_box2d_profile_timer OBJECT src/box2d_profile_timer.cpp)
+target_link_libraries(hil_box2d_profile_timer PRIVATE box2d::box2d)
+hil_target_options(hil_box2d_profile_timer)
+target_link_libraries(hil_plant INTERFACE $<TARGET_OBJECTS:hil_box2d_profile_timer>)

@@ -4,7 +4,7 @@
 // trapped system call of about 250 us on a loaded 2-core machine, 1000 times slower (2 s of
 // simulation: 11 ms natively, 10.8 s in UML; 23 ms with these definitions). Nothing reads the
 // profile and Box2D has no switch to turn it off, so every executable that links the emulator
-// defines the timer as a no-op (emulator/src/assembly.cmake puts this object on their link
+// defines the timer as a no-op (emulator/plant/CMakeLists.txt puts this object on their link
 // lines): libbox2d calls b2Timer through its PLT, so definitions in the executable take
 // precedence over the library's.
 #include <box2d/b2_timer.h>

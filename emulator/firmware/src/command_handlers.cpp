@@ -1,5 +1,6 @@
-// The protocol endpoint of the firmware core: decoding, the version gate, the emergency-stop
-// latch, the watchdog feed, and the mapping of every host message to the command interface.
+// The firmware core's command handlers: decoding each host record, the version gate, the
+// emergency-stop latch, the watchdog feed, and one handler per host message mapping it to the
+// command interface (motor modes, Speed Mode, gains, limits), with the Ack each one earns.
 #include <type_traits>
 
 #include "hil/emulator/firmware/firmware_core.hpp"

@@ -1,8 +1,8 @@
 #pragma once
-// One physical link of the firmware endpoint: it turns received bytes or frames into protocol
-// records and sends the endpoint's records. Serial (COBS frames with sequence and CRC) and CAN
-// (one record per frame with a rolling counter) are the two implementations; the endpoint above
-// them is the same.
+// One physical link of the firmware core: it turns received bytes or frames into protocol
+// records for the command handlers and sends the core's records. Serial (COBS frames with
+// sequence and CRC) and CAN (one record per frame with a rolling counter) are the two
+// implementations; the command handlers above them are the same.
 #include <cstdint>
 #include <span>
 
@@ -17,7 +17,7 @@ class RecordReceiver {
   virtual void on_record(std::uint8_t id, std::uint8_t sequence,
                          std::span<const std::uint8_t> payload) = 0;
   // A record the link layer rejected although its message id is known (a CAN frame of the
-  // wrong length, an undefined message id): the endpoint refuses it like an invalid command.
+  // wrong length, an undefined message id): the command handlers refuse it like an invalid command.
   virtual void on_rejected(std::uint8_t id, std::uint8_t sequence, hil::protocol::Error error) = 0;
 
  protected:

@@ -1,6 +1,7 @@
 #pragma once
-// The firmware core: motor control, IMU polling, telemetry and the protocol endpoint with its
-// version gate, link watchdog and emergency stop, behind the narrow Hardware interface.
+// The firmware core: motor control, IMU polling, telemetry and the command handlers
+// (command_handlers.cpp) with their version gate, link watchdog and emergency stop, behind the
+// narrow Hardware interface.
 //
 // Scheduling contract: the core is event driven against hardware.micros(). next_event_us() is
 // the absolute time of its next timer event; service() runs every event due now and drains the

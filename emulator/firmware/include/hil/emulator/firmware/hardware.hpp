@@ -60,7 +60,7 @@ class Hardware {
   virtual std::uint16_t read_analog(std::uint8_t channel) = 0;  // 0..kAdcFullScaleCounts
   virtual bool read_digital(std::uint8_t channel) = 0;
 
-  // Link bytes (serial endpoint) and frames (CAN endpoint). Reads return what is available now
+  // Link bytes (serial link) and frames (CAN link). Reads return what is available now
   // and never block; writes return false when the peripheral cannot take the data now.
   virtual std::size_t serial_read(std::uint8_t* buffer, std::size_t capacity) = 0;
   virtual bool serial_write(const std::uint8_t* data, std::size_t size) = 0;
