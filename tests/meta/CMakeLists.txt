@@ -4,4 +4,4 @@
 hil_add_gtest(hil_meta_tests
   LABELS meta
   SOURCES must_fail_test.cpp
-  LIBS hil::bench)
+  LIBS hil::bench_scenario)

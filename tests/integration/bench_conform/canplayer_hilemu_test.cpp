@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "hil/bench/platform/hilemu_process.hpp"
-#include "hil/bench/scenario/candump_codec.hpp"
+#include "hil/bench/hilemu_client/hilemu_process.hpp"
+#include "hil/bench/trace/candump_codec.hpp"
 #include "hil/bench/trace/candump_wire_log.hpp"
 #include "hil/bench/trace/trace_files.hpp"
 #include "hil/protocol/can.hpp"
@@ -183,20 +183,20 @@ TEST_F(CanplayerIntoHilemu, HilemuAnswersTheHelloAndTurnsTheWheelsAsTheRecordedR
   const std::vector<WireEvent> host_frames = after_a_hello(recorded_host_frames);
   trace::TraceHeader header;  // no CAN interface in the spec: the log names can0, as recorded
   const std::filesystem::path host_log = dir_ / "host.candump.log";
-  std::ofstream(host_log) << scenario::candump_codec().render(header, host_frames);
+  std::ofstream(host_log) << trace::candump_codec().render(header, host_frames);
 
   // 3. hilemu on vcan0, candump listening, canplayer replaying the host's frames in real
   // time (from their recorded gaps), then hilemu stopped so the bus goes quiet.
-  platform::HilemuOptions options;
+  hilemu_client::HilemuOptions options;
   options.executable = std::filesystem::path(HIL_BINARY_DIR) / "emulator/app/hilemu";
   options.arguments = {"--link", "can:vcan0", "--seed", "7", "--robot", plant_file()};
-  auto hilemu = platform::HilemuProcess::start(options);
+  auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu.ok()) << hilemu.error().message;
   const std::filesystem::path captured = dir_ / "bus.candump.log";
   start_candump(captured);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const CommandRun played = run_command("canplayer -I " + host_log.string() + " vcan0=can0");
-  const platform::HilemuExit exit = hilemu->stop();
+  const hilemu_client::HilemuExit exit = hilemu->stop();
   ASSERT_EQ(played.exit_code, 0) << played.output;
   EXPECT_TRUE(exit.clean()) << exit.describe() << "\n" << hilemu->stderr_tail();
   ASSERT_TRUE(wait_for_candump(captured));

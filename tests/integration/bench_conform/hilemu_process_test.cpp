@@ -1,7 +1,7 @@
 // HilemuProcess: the bench starting hilemu (and, for the failure paths hilemu itself cannot be
 // made to show, a shell standing in for it), waiting for its device line, stopping it, and
 // saying why when it fails.
-#include "hil/bench/platform/hilemu_process.hpp"
+#include "hil/bench/hilemu_client/hilemu_process.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@
 
 #include "hil/transport/open_link.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::hilemu_client {
 namespace {
 
 using std::chrono::milliseconds;
@@ -153,4 +153,4 @@ TEST(HilemuProcess, TheStderrTailKeepsTheLastWholeLines) {
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::hilemu_client

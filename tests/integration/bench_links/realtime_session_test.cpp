@@ -6,11 +6,11 @@
 #include <cstddef>
 #include <thread>
 
-#include "hil/bench/platform/session_factory.hpp"
+#include "hil/bench/session/session_factory.hpp"
 #include "hil/bench/scenario/scenario_file.hpp"
 #include "hil/stack/dsl.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::session {
 namespace {
 
 const std::string kHilemu = std::string(HIL_BINARY_DIR) + "/emulator/app/hilemu";
@@ -86,10 +86,10 @@ TEST(RealtimeSession, PlantFaultsReachTheSpawnedHilemu) {
 }
 
 TEST(RealtimeSession, ALinkTheBenchDidNotSpawnHasNoTruthAndNoPlant) {
-  HilemuOptions options;
+  hilemu_client::HilemuOptions options;
   options.executable = kHilemu;
   options.arguments = {"--link", "pty", "--robot", request_for("pty").plant_file};
-  auto hilemu = HilemuProcess::start(options);
+  auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu) << hilemu.error().message;
   auto session = connected(request_for("pty:" + hilemu->device()));
   ASSERT_TRUE(session);
@@ -99,13 +99,13 @@ TEST(RealtimeSession, ALinkTheBenchDidNotSpawnHasNoTruthAndNoPlant) {
 }
 
 TEST(RealtimeSession, ARefusedControlRecordBreaksTheChannelSayingWhy) {
-  HilemuOptions options;
+  hilemu_client::HilemuOptions options;
   options.executable = kHilemu;
   options.arguments = {"--link", "pty", "--robot", request_for("pty").plant_file, "--control", "stdio"};
   options.control_channel = true;
-  auto hilemu = HilemuProcess::start(options);
+  auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu) << hilemu.error().message;
-  HilemuControl control(*hilemu);
+  hilemu_client::HilemuControl control(*hilemu);
   ASSERT_TRUE(control.send(R"({"type":"plant_faults","noise_scale":"loud"})"));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   while (control.poll() && std::chrono::steady_clock::now() < deadline) {
@@ -117,4 +117,4 @@ TEST(RealtimeSession, ARefusedControlRecordBreaksTheChannelSayingWhy) {
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::session

@@ -1,11 +1,11 @@
 // Stack motor commands -> wire messages: scaling, clamping to the wire ranges, and NaN.
-#include "hil/bench/platform/command_mapping.hpp"
+#include "hil/bench/session/command_mapping.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-namespace hil::bench::platform {
+namespace hil::bench::session {
 namespace {
 
 namespace proto = hil::protocol;
@@ -65,4 +65,4 @@ TEST(CommandMapping, BemfOffsetIsClampedToPlusMinus500) {
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::session

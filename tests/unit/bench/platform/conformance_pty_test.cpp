@@ -9,10 +9,10 @@
 #include <string>
 
 #include "../../../integration/hilemu/hilemu_process.hpp"
-#include "hil/bench/platform/conformance.hpp"
+#include "hil/bench/conformance/conformance.hpp"
 #include "hil/transport/open_link.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::conformance {
 namespace {
 
 using std::chrono::milliseconds;
@@ -40,4 +40,4 @@ TEST(ConformanceRealTime, HilemuOverAPtyPassesEveryCheck) {
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::conformance

@@ -1,17 +1,17 @@
 // The conformance suite against the emulator in-process (every check passes, over serial and
 // CAN) and against broken firmware endpoints (the suite must fail, and name the check).
-#include "hil/bench/platform/conformance.hpp"
+#include "hil/bench/conformance/conformance.hpp"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 #include <string>
 
-#include "hil/bench/platform/emulator_endpoint.hpp"
+#include "hil/bench/session/emulator_endpoint.hpp"
 #include "hil/emulator/emulator.hpp"
 #include "refiltering_endpoint.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::conformance {
 namespace {
 
 namespace proto = hil::protocol;
@@ -42,13 +42,13 @@ TEST(Conformance, EmulatorPassesEveryCheckOverCan) {
 }
 
 // Runs the suite through a decorator that drops firmware messages matching `drop`.
-std::string run_through_filter(const test::RefilteringEndpoint::Drop& drop,
+std::string run_through_filter(const session::test::RefilteringEndpoint::Drop& drop,
                                ConformanceResult& result,
-                               const test::RefilteringEndpoint::Rewrite& rewrite = {}) {
+                               const session::test::RefilteringEndpoint::Rewrite& rewrite = {}) {
   emulator::Emulator emulator(mecanum_plant(), {}, 7);
-  EmulatorEndpoint inner(emulator, transport::Medium::kByteStream);
-  test::RefilteringEndpoint broken(inner, drop, rewrite);
-  EmulatorLinkClock clock(emulator);
+  session::EmulatorEndpoint inner(emulator, transport::Medium::kByteStream);
+  session::test::RefilteringEndpoint broken(inner, drop, rewrite);
+  session::EmulatorLinkClock clock(emulator);
   std::ostringstream out;
   result = run_conformance(broken, clock, ConformanceOptions{}, out);
   return out.str();
@@ -104,4 +104,4 @@ TEST(Conformance, CatchesAFirmwareThatIgnoresTheWatchdogTimeout) {
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::conformance

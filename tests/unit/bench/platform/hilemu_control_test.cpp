@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hil/bench/platform/hilemu_control.hpp"
+#include "hil/bench/hilemu_client/hilemu_control.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::hilemu_client {
 namespace {
 
 TEST(HilemuControlRecord, ReadsATruthRecord) {
@@ -47,7 +47,7 @@ TEST(HilemuControlRecord, AnythingElseIsGarbageSayingWhy) {
 }
 
 TEST(HilemuControlRecord, PlantFaultsCarryEveryKnob) {
-  emulator::PlantFaults faults;
+  emulator::plant::PlantFaults faults;
   faults.port_permutation = {1, 0, 2, 3};
   faults.wheel_blocked[2] = true;
   faults.motor_reversed[3] = true;
@@ -71,7 +71,7 @@ TEST(HilemuControlRecord, KnobsScaleNoiseAndTurnTheBiasIntoDegrees) {
   state.noise_scale = 2.0;
   state.imu_yaw_rate_bias_rad_s = 0.5;
   state.motor_dead[1] = true;
-  const emulator::PlantFaults knobs = plant_knobs(state, 3.0);
+  const emulator::plant::PlantFaults knobs = plant_knobs(state, 3.0);
   // Exact: 2 * 3 and the degree conversion of 0.5 rad/s are computed the same way here.
   EXPECT_EQ(knobs.noise_scale, 6.0);
   EXPECT_NEAR(knobs.imu_extra_bias_dps, 28.6478897565, 1e-9);  // 0.5 rad in degrees, to 1e-9
@@ -80,4 +80,4 @@ TEST(HilemuControlRecord, KnobsScaleNoiseAndTurnTheBiasIntoDegrees) {
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::hilemu_client

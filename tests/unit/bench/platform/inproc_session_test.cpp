@@ -1,7 +1,7 @@
 // The in-process lockstep session: the stack drives the emulated robot through the protocol,
 // deterministically; link loss ends steps with `link lost`; a firmware reset is survived by a
 // fresh handshake that restores the host's configuration.
-#include "hil/bench/platform/inproc_session.hpp"
+#include "hil/bench/session/inproc_session.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include "hil/stack/robot_file.hpp"
 #include "refiltering_endpoint.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::session {
 namespace {
 
 namespace proto = hil::protocol;
@@ -150,4 +150,4 @@ TEST(InprocSession, FirmwareResetMidMissionIsFollowedByAFreshHandshake) {
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::session

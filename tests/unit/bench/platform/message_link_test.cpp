@@ -1,7 +1,7 @@
 // MessageLink over an in-memory serial link: messages queued between flushes share frames and
 // spill into further frames when one is full; corrupted input costs only the frame it hit and
 // is counted.
-#include "hil/bench/platform/message_link.hpp"
+#include "hil/bench/session/message_link.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "scripted_firmware.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::session {
 namespace {
 
 namespace proto = hil::protocol;
@@ -62,4 +62,4 @@ TEST(MessageLink, TheEncoderRefusesOutOfRangeValuesBeforeTheWire) {
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::session

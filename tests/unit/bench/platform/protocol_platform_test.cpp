@@ -1,7 +1,7 @@
 // ProtocolPlatform against a scripted firmware: handshake and version refusal, heartbeat rate,
 // batching, the telemetry cache and its unit conversions, link loss, and the re-handshake after
 // a firmware reboot.
-#include "hil/bench/platform/protocol_platform.hpp"
+#include "hil/bench/session/protocol_platform.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "scripted_firmware.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::session {
 namespace {
 
 namespace proto = hil::protocol;
@@ -202,4 +202,4 @@ INSTANTIATE_TEST_SUITE_P(SerialAndCan, PlatformTest,
                          });
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::session

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 
-#include "hil/bench/platform/realtime_session.hpp"
+#include "hil/bench/session/realtime_session.hpp"
 #include "hil/stack/robot_file.hpp"
 #include "hil/stack/dsl.hpp"
 #include "hil/transport/inproc.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::session {
 namespace {
 
 RealtimeSessionConfig config() {
@@ -51,4 +51,4 @@ TEST(RealtimeSessionUnit, TicksAreNeverCloserThanTheControlPeriodAndAreMeasured)
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::session

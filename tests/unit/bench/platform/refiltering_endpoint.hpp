@@ -13,7 +13,7 @@
 #include "hil/protocol/serial.hpp"
 #include "hil/transport/endpoint.hpp"
 
-namespace hil::bench::platform::test {
+namespace hil::bench::session::test {
 
 class RefilteringEndpoint final : public transport::Endpoint {
  public:
@@ -108,4 +108,4 @@ class RefilteringEndpoint final : public transport::Endpoint {
   std::size_t frame_index_ = 0;
 };
 
-}  // namespace hil::bench::platform::test
+}  // namespace hil::bench::session::test

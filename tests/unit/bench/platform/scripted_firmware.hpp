@@ -8,12 +8,12 @@
 #include <memory>
 #include <vector>
 
-#include "hil/bench/platform/clock.hpp"
+#include "hil/bench/session/clock.hpp"
 #include "hil/protocol/can.hpp"
 #include "hil/protocol/serial.hpp"
 #include "hil/transport/inproc.hpp"
 
-namespace hil::bench::platform::test {
+namespace hil::bench::session::test {
 
 struct HostRecord {
   std::uint8_t id = 0;
@@ -101,4 +101,4 @@ std::vector<Message> records_of(const std::vector<HostRecord>& records) {
   return out;
 }
 
-}  // namespace hil::bench::platform::test
+}  // namespace hil::bench::session::test

@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "hil/bench/platform/clock.hpp"
+#include "hil/bench/session/clock.hpp"
 #include "hil/transport/pty_pair.hpp"
 
-namespace hil::bench::platform {
+namespace hil::bench::session {
 namespace {
 
 TEST(SteadyLinkClock, AWaitOnAQuietLinkEndsAtItsDeadlineNotAtTheNextWholeMillisecond) {
@@ -31,4 +31,4 @@ TEST(SteadyLinkClock, AWaitOnAQuietLinkEndsAtItsDeadlineNotAtTheNextWholeMillise
 }
 
 }  // namespace
-}  // namespace hil::bench::platform
+}  // namespace hil::bench::session

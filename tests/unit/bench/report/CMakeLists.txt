@@ -1,4 +1,5 @@
-# Traces, recordings and reports (bench/src/report).
+# Traces and recordings (bench/trace), reports (bench/report), replays and the recording
+# comparison (bench/scenario).
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
 find_program(HIL_XMLLINT xmllint)     # Debian: libxml2-utils
@@ -17,7 +18,7 @@ hil_add_gtest(hil_bench_report_tests LABELS unit
     serial_wire_log_test.cpp
     trace_files_test.cpp
     trace_hash_test.cpp
-  LIBS hil::bench nlohmann_json::nlohmann_json)
+  LIBS hil::bench_report hil::bench_trace nlohmann_json::nlohmann_json)
 target_compile_definitions(hil_bench_report_tests PRIVATE
   HIL_XMLLINT="${HIL_XMLLINT}" HIL_PYTHON3="${HIL_PYTHON3}")
 
@@ -27,7 +28,7 @@ hil_add_gtest(hil_bench_report_browser_tests LABELS integration
     example_trace.cpp
     html_browser_test.cpp
     png_image.cpp
-  LIBS hil::bench ZLIB::ZLIB)
+  LIBS hil::bench_report hil::bench_trace ZLIB::ZLIB)
 target_compile_definitions(hil_bench_report_browser_tests PRIVATE HIL_CHROMIUM="${HIL_CHROMIUM}")
 
 # Fixture recordings, the scenario key `compare` and replays: they run bundled scenarios in
@@ -37,12 +38,12 @@ hil_add_gtest(hil_bench_recording_tests LABELS unit
     fixture_recording_test.cpp
     recording_check_test.cpp
     replay_test.cpp
-  LIBS hil::bench)
+  LIBS hil::bench_scenario hil::bench_trace)
 
 # `hilbench record` and `hilbench replay` as a user runs them: they run the built binary.
 hil_add_gtest(hil_bench_record_cli_tests LABELS unit
   SOURCES record_replay_cli_test.cpp
-  LIBS hil::bench)
+  LIBS hil::bench_scenario hil::bench_trace)
 target_compile_definitions(hil_bench_record_cli_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
 add_dependencies(hil_bench_record_cli_tests hilbench)
 
@@ -50,4 +51,4 @@ add_dependencies(hil_bench_record_cli_tests hilbench)
 # case runs the bundled in-process CAN scenario.
 hil_add_gtest(hil_bench_candump_log_tests LABELS unit
   SOURCES candump_wire_log_test.cpp
-  LIBS hil::bench)
+  LIBS hil::bench_scenario hil::bench_trace hil::protocol)

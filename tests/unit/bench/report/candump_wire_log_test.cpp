@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "hil/bench/scenario/candump_codec.hpp"
+#include "hil/bench/trace/candump_codec.hpp"
 #include "hil/bench/scenario/runner.hpp"
 #include "hil/bench/scenario/scenario_file.hpp"
 #include "hil/bench/trace/trace_files.hpp"
@@ -100,9 +100,9 @@ TEST(CandumpWireLog, TheBenchsCanTraceReadsBackWithTheRecordedDirections) {
   ASSERT_EQ(recorded.header.wire_medium, WireMedium::kCan);
 
   test::TempDir dir("candump-wire-log");
-  const auto written = write_trace_directory(dir.path(), recorded, scenario::candump_codec());
+  const auto written = write_trace_directory(dir.path(), recorded, trace::candump_codec());
   ASSERT_TRUE(written.ok()) << written.error().message;
-  const auto read = read_trace_directory(dir.path(), scenario::candump_codec());
+  const auto read = read_trace_directory(dir.path(), trace::candump_codec());
   ASSERT_TRUE(read.ok()) << read.error().message;
   EXPECT_EQ(read->wire_events, recorded.wire_events);
   std::size_t host_frames = 0;

@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "hil/bench/scenario/candump_codec.hpp"
+#include "hil/bench/trace/candump_codec.hpp"
 #include "recording_fixture.hpp"
 #include "temp_dir.hpp"
 
@@ -38,9 +38,9 @@ Trace* FixtureRecordingTest::trace_ = nullptr;
 TEST_F(FixtureRecordingTest, ReadsBackTheTraceAndItsProvenance) {
   const auto path = dir_.path() / "rec";
   auto hash =
-      write_fixture_recording(path, *trace_, scenario::candump_codec(), provenance(), false);
+      write_fixture_recording(path, *trace_, trace::candump_codec(), provenance(), false);
   ASSERT_TRUE(hash.ok()) << hash.error().message;
-  auto read = read_fixture_recording(path, scenario::candump_codec());
+  auto read = read_fixture_recording(path, trace::candump_codec());
   ASSERT_TRUE(read.ok()) << read.error().message;
   EXPECT_EQ(read->trace.samples, trace_->samples);
   EXPECT_EQ(read->trace.wire_events, trace_->wire_events);
@@ -52,13 +52,13 @@ TEST_F(FixtureRecordingTest, ReadsBackTheTraceAndItsProvenance) {
 TEST_F(FixtureRecordingTest, RefusesToOverwriteUnlessAsked) {
   const auto path = dir_.path() / "rec";
   ASSERT_TRUE(
-      write_fixture_recording(path, *trace_, scenario::candump_codec(), provenance(), false).ok());
+      write_fixture_recording(path, *trace_, trace::candump_codec(), provenance(), false).ok());
   auto again =
-      write_fixture_recording(path, *trace_, scenario::candump_codec(), provenance(), false);
+      write_fixture_recording(path, *trace_, trace::candump_codec(), provenance(), false);
   ASSERT_FALSE(again.ok());
   EXPECT_NE(again.error().message.find("--force"), std::string::npos) << again.error().message;
   EXPECT_TRUE(
-      write_fixture_recording(path, *trace_, scenario::candump_codec(), provenance(), true).ok());
+      write_fixture_recording(path, *trace_, trace::candump_codec(), provenance(), true).ok());
 }
 
 TEST_F(FixtureRecordingTest, OverwritingRemovesTheOtherMediumsWireLog) {
@@ -66,7 +66,7 @@ TEST_F(FixtureRecordingTest, OverwritingRemovesTheOtherMediumsWireLog) {
   std::filesystem::create_directories(path);
   std::ofstream(path / kCanWireFileName) << "(0.000000) can0 123#00\n";
   ASSERT_TRUE(
-      write_fixture_recording(path, *trace_, scenario::candump_codec(), provenance(), true).ok());
+      write_fixture_recording(path, *trace_, trace::candump_codec(), provenance(), true).ok());
   EXPECT_FALSE(std::filesystem::exists(path / kCanWireFileName));
   EXPECT_TRUE(std::filesystem::exists(path / kSerialWireFileName));
 }
@@ -75,16 +75,16 @@ TEST_F(FixtureRecordingTest, ATraceReplacedBehindItsProvenanceIsReported) {
   const auto path = dir_.path() / "rec";
   const auto other = dir_.path() / "other";
   ASSERT_TRUE(
-      write_fixture_recording(path, *trace_, scenario::candump_codec(), provenance(), false).ok());
+      write_fixture_recording(path, *trace_, trace::candump_codec(), provenance(), false).ok());
   Trace changed = *trace_;
   changed.samples.back().truth_world.x_m += 1e-3;
-  ASSERT_TRUE(write_trace_directory(other, changed, scenario::candump_codec()).ok());
+  ASSERT_TRUE(write_trace_directory(other, changed, trace::candump_codec()).ok());
   for (const std::string_view name :
        {kManifestFileName, kRunFileName, kSamplesFileName, kSerialWireFileName}) {
     std::filesystem::copy_file(other / name, path / name,
                                std::filesystem::copy_options::overwrite_existing);
   }
-  auto read = read_fixture_recording(path, scenario::candump_codec());
+  auto read = read_fixture_recording(path, trace::candump_codec());
   ASSERT_FALSE(read.ok());
   EXPECT_NE(read.error().message.find("regenerate the recording with: hilbench record"),
             std::string::npos)

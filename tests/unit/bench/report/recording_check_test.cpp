@@ -1,11 +1,11 @@
 // The scenario key `compare`: its loader, and runs checked against a recording with two-sided
 // bands, as failed expectations naming the signal, the time and the excess.
-#include "hil/bench/trace/recording_check.hpp"
+#include "hil/bench/scenario/recording_check.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "hil/bench/scenario/candump_codec.hpp"
+#include "hil/bench/trace/candump_codec.hpp"
 #include "hil/bench/trace/fixture_recording.hpp"
 #include "recording_fixture.hpp"
 #include "temp_dir.hpp"
@@ -85,7 +85,7 @@ class CompareRun : public ::testing::Test {
     const Trace recorded =
         test::run_trace(scenario::load_scenario_file(source.string(), "s").scenario);
     ASSERT_TRUE(recorded.verdict.passed);
-    ASSERT_TRUE(write_fixture_recording(dir_.path() / "rec", recorded, scenario::candump_codec(),
+    ASSERT_TRUE(write_fixture_recording(dir_.path() / "rec", recorded, trace::candump_codec(),
                                         RecordingProvenance{}, false)
                     .ok());
   }
@@ -149,7 +149,7 @@ TEST(BandFailures, EachSignalThatLeftItsBandIsOneFailureAndTheDurationOnlyOnce) 
   run.samples[3].truth_world.x_m = -0.2;
   const ComparisonSpec spec{
       {{"truth_x_m", 0.1}, {"wheel_left_speed_rad_s", 0.1}, {"wheel_right_speed_rad_s", 0.1}}, 0};
-  const std::vector<std::string> failures = band_failures(run, recording, spec);
+  const std::vector<std::string> failures = scenario::band_failures(run, recording, spec);
   ASSERT_EQ(failures.size(), 3U) << ::testing::PrintToString(failures);
   EXPECT_THAT(failures[0],
               HasSubstr("at t=0.030000 s truth_x_m = -0.2 is below the band [-0.1, 0.1]"));

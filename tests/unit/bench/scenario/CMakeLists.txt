@@ -1,5 +1,5 @@
 # The scenario loader, runner, expectations, suite selection and the `hilbench run` command
-# (compiled in from bench/app, which has no library of its own).
+# (compiled in from bench/app/src, which has no library of its own).
 find_package(CLI11 REQUIRED)
 hil_add_gtest(hil_bench_scenario_tests
   LABELS unit
@@ -12,6 +12,6 @@ hil_add_gtest(hil_bench_scenario_tests
     scenario_file_test.cpp
     suite_test.cpp
     wheel_pattern_test.cpp
-    ${PROJECT_SOURCE_DIR}/bench/app/run_command.cpp
-  LIBS hil::bench CLI11::CLI11)
-target_include_directories(hil_bench_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/app)
+    ${PROJECT_SOURCE_DIR}/bench/app/src/run_command.cpp
+  LIBS hil::bench_scenario hil::bench_report hil::bench_trace hil::protocol CLI11::CLI11)
+target_include_directories(hil_bench_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/app/src)

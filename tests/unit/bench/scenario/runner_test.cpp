@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "hil/bench/scenario/candump_codec.hpp"
+#include "hil/bench/trace/candump_codec.hpp"
 #include "hil/bench/scenario/runner.hpp"
 #include "hil/bench/scenario/scenario_file.hpp"
 #include "hil/bench/trace/trace_files.hpp"
@@ -29,7 +29,7 @@ std::string all_failures(const trace::Trace& trace) {
 }
 
 std::uint64_t hash_of(const trace::Trace& trace) {
-  const auto hash = trace::trace_hash(trace, candump_codec());
+  const auto hash = trace::trace_hash(trace, trace::candump_codec());
   EXPECT_TRUE(hash.ok());
   return hash.ok() ? hash.value() : 0;
 }
@@ -115,7 +115,7 @@ TEST(ScenarioRunner, CanFirmwareLinkRecordsFramesForACandumpLog) {
   EXPECT_EQ(result.trace().header.wire_medium, trace::WireMedium::kCan);
   ASSERT_FALSE(result.trace().wire_events.empty());
   EXPECT_TRUE(std::holds_alternative<trace::CanFrameRecord>(result.trace().wire_events[0].payload));
-  const auto files = trace::render_data_files(result.trace(), candump_codec());
+  const auto files = trace::render_data_files(result.trace(), trace::candump_codec());
   ASSERT_TRUE(files.ok()) << files.error().message;
   EXPECT_EQ(files.value().back().name, trace::kCanWireFileName);
   EXPECT_THAT(files.value().back().bytes, HasSubstr(") can0 "));

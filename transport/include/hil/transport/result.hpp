@@ -31,7 +31,7 @@ struct Error {
 };
 
 // A value or an error, for any error type: the bench's trace code instantiates it with its own
-// Error (bench/include/hil/bench/trace/result.hpp), so one template serves both layers.
+// Error (bench/trace/include/hil/bench/trace/result.hpp), so one template serves both layers.
 template <typename T, typename E>
 class [[nodiscard]] BasicResult {
  public:

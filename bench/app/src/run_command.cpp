@@ -1,0 +1,230 @@
+// `hilbench run`: loads every scenario first (a bad file is a configuration error before
+// anything runs), then runs each scenario and seed, `-j N` at a time in threads (in process each
+// run is lockstep and independent, so parallel runs give the same traces; over `--link pty`
+// each run spawns its own hilemu on its own pty), printing a progress line as each finishes,
+// then the summary table and the closing line. Exit 0 all passed, 1 failures, 2 usage or
+// configuration errors.
+#include "run_command.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "command.hpp"
+#include "hil/bench/report/console.hpp"
+#include "hil/bench/report/html.hpp"
+#include "hil/bench/report/junit.hpp"
+#include "hil/bench/trace/candump_codec.hpp"
+#include "hil/bench/scenario/runner.hpp"
+#include "hil/bench/scenario/scenario_file.hpp"
+#include "hil/bench/scenario/suite.hpp"
+#include "hil/bench/trace/trace_files.hpp"
+#include "hil/transport/link_spec.hpp"
+
+namespace hil::bench::app {
+namespace {
+
+namespace sc = hil::bench::scenario;
+
+struct RunCommandOptions {
+  std::vector<std::string> paths;
+  std::string link;
+  std::optional<std::uint64_t> seed;
+  unsigned seeds = 1;
+  std::string shard;
+  unsigned jobs = 1;
+  std::string junit;
+  std::string report_dir;
+  std::string trace_dir;
+};
+
+struct Job {
+  const sc::Scenario* scenario = nullptr;
+  std::uint64_t seed = 0;
+};
+
+struct JobOutcome {
+  std::optional<report::RunSummary> summary;
+  std::string error;  // a configuration error (exit 2) or a file that could not be written
+};
+
+int usage_error(const std::string& what) {
+  std::fprintf(stderr, "hilbench run: %s\n", what.c_str());
+  return kExitBadInput;
+}
+
+// Why runs on `link` cannot go in parallel, or nothing. In process and over spawned ptys every
+// run has its own emulator; one device or bus serves one run at a time.
+std::optional<std::string> parallel_error(const std::string& link) {
+  const auto spec = hil::transport::parse_link_spec(link);
+  if (!spec || std::holds_alternative<hil::transport::InprocLink>(*spec) ||
+      std::holds_alternative<hil::transport::PtySpawnLink>(*spec)) {
+    return std::nullopt;
+  }
+  if (std::holds_alternative<hil::transport::CanLink>(*spec)) {
+    return "-j above 1 with --link " + link +
+           ": every spawned hilemu is board node 1 on the same bus, so parallel runs would "
+           "drive each other's robots; use -j 1 (or --link pty for parallel runs)";
+  }
+  return "-j above 1 with --link " + link +
+         ": one device serves one run at a time; use -j 1 (or --link pty for parallel runs)";
+}
+
+std::optional<std::vector<sc::Scenario>> load_all(const std::vector<sc::SuiteEntry>& entries) {
+  std::vector<sc::Scenario> scenarios;
+  bool ok = true;
+  for (const sc::SuiteEntry& entry : entries) {
+    try {
+      scenarios.push_back(sc::load_scenario_file(entry.path, entry.name).scenario);
+    } catch (const sc::ScenarioFileError& e) {
+      std::fprintf(stderr, "hilbench run: %s\n", e.what());
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  return scenarios;
+}
+
+// Writes what the options ask for; an error text when a file could not be written.
+std::string write_outputs(const RunCommandOptions& options, report::RunRecord& record,
+                          report::RunSummary& summary) {
+  const trace::CandumpCodec codec = trace::candump_codec();
+  if (!options.trace_dir.empty()) {
+    std::string page = report::run_page_path(record.trace.header, record.several_seeds);
+    page.resize(page.size() - std::string_view(".html").size());
+    auto written = trace::write_trace_directory(std::filesystem::path(options.trace_dir) / page,
+                                                record.trace, codec);
+    if (!written.ok()) return written.error().message;
+    record.trace_hash = written.value();
+  } else if (auto hash = trace::trace_hash(record.trace, codec); hash.ok()) {
+    record.trace_hash = hash.value();
+  }
+  if (!options.report_dir.empty()) {
+    auto page = report::write_run_page(options.report_dir, record);
+    if (!page.ok()) return page.error().message;
+    summary = page.value();
+  }
+  return {};
+}
+
+JobOutcome run_job(const RunCommandOptions& options, const Job& job, bool several_seeds) {
+  const auto started = std::chrono::steady_clock::now();
+  sc::RunOptions run_options;
+  run_options.seed = job.seed;
+  if (!options.link.empty()) run_options.link = options.link;
+  sc::RunResult result = sc::run_scenario(*job.scenario, run_options);
+  if (!result.ok()) return {std::nullopt, result.error().message};
+  report::RunRecord record;
+  record.trace = std::move(result.trace());
+  record.several_seeds = several_seeds;
+  record.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  report::RunSummary summary = report::summarize(record);
+  std::string error = write_outputs(options, record, summary);
+  summary.wall_time_s = record.wall_time_s;
+  return {std::move(summary), std::move(error)};
+}
+
+int run_all(const RunCommandOptions& options) {
+  if (options.paths.empty()) return usage_error("give scenario files or directories to run");
+  if (options.seeds == 0) return usage_error("--seeds must be at least 1");
+  if (options.jobs == 0) return usage_error("-j must be at least 1");
+  if (!options.link.empty()) {
+    if (auto problem = sc::link_support_error(options.link)) return usage_error(*problem);
+    if (options.jobs > 1) {
+      if (auto problem = parallel_error(options.link)) return usage_error(*problem);
+    }
+  }
+  const sc::SuiteListing listing = sc::discover_scenarios(options.paths);
+  if (!listing.error.empty()) return usage_error(listing.error);
+  std::vector<sc::SuiteEntry> entries = listing.entries;
+  if (!options.shard.empty()) {
+    std::string error;
+    const std::optional<sc::Shard> shard = sc::parse_shard(options.shard, error);
+    if (!shard) return usage_error(error);
+    entries = sc::select_shard(entries, *shard);
+  }
+  const std::optional<std::vector<sc::Scenario>> scenarios = load_all(entries);
+  if (!scenarios) return kExitBadInput;
+
+  std::vector<Job> jobs;
+  for (const sc::Scenario& scenario : *scenarios) {
+    const std::uint64_t first = options.seed.value_or(scenario.seed);
+    for (unsigned k = 0; k < options.seeds; ++k) jobs.push_back({&scenario, first + k});
+  }
+  const bool several_seeds = options.seeds > 1;
+  std::vector<JobOutcome> outcomes(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::size_t finished = 0;
+  std::mutex print_mutex;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      outcomes[i] = run_job(options, jobs[i], several_seeds);
+      const std::lock_guard<std::mutex> lock(print_mutex);
+      ++finished;
+      if (outcomes[i].summary) {
+        std::printf("%s\n", report::progress_line(finished, jobs.size(), *outcomes[i].summary).c_str());
+      }
+      if (!outcomes[i].error.empty()) {
+        std::fprintf(stderr, "hilbench run: %s\n", outcomes[i].error.c_str());
+      }
+      std::fflush(stdout);
+    }
+  };
+  std::vector<std::thread> threads;
+  const unsigned thread_count = std::min<unsigned>(options.jobs, static_cast<unsigned>(jobs.size()));
+  for (unsigned t = 1; t < thread_count; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& thread : threads) thread.join();
+
+  std::vector<report::RunSummary> summaries;
+  bool errors = false;
+  for (const JobOutcome& outcome : outcomes) {
+    if (outcome.summary) summaries.push_back(*outcome.summary);
+    errors = errors || !outcome.error.empty();
+  }
+  std::printf("\n%s", report::summary_table(summaries).c_str());
+  std::printf("%s\n", report::closing_line(summaries).c_str());
+  if (!options.junit.empty()) {
+    if (auto written = report::write_junit_file(options.junit, summaries); !written.ok()) {
+      std::fprintf(stderr, "hilbench run: %s\n", written.error().message.c_str());
+      errors = true;
+    }
+  }
+  if (!options.report_dir.empty()) {
+    if (auto written = report::write_index_page(options.report_dir, summaries); !written.ok()) {
+      std::fprintf(stderr, "hilbench run: %s\n", written.error().message.c_str());
+      errors = true;
+    }
+  }
+  if (errors) return kExitBadInput;
+  return report::count_passed(summaries) == summaries.size() ? kExitOk : kExitFailures;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<RunCommandOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run scenario files (directories: every *.yaml inside, sorted)");
+  run->add_option("paths", options->paths, "Scenario files or directories");
+  run->add_option("--link", options->link,
+                  "Link to run on, overriding the scenarios' (inproc): inproc | pty (spawns hilemu "
+                  "on a fresh pty per run) | can:IFACE (spawns hilemu on IFACE) | pty:PATH | "
+                  "serial:DEVICE@BAUD (a firmware already running: no ground truth, no plant "
+                  "faults)");
+  run->add_option("--seed", options->seed, "Emulator seed, overriding the scenarios'");
+  run->add_option("--seeds", options->seeds, "Run each scenario with this many seeds, from --seed up");
+  run->add_option("--shard", options->shard, "Run only part K of N of the sorted list (K/N)");
+  run->add_option("-j", options->jobs, "Scenarios to run in parallel threads");
+  run->add_option("--junit", options->junit, "Write the results as JUnit XML to this file");
+  run->add_option("--report", options->report_dir, "Write one HTML page per run into this directory");
+  run->add_option("--trace", options->trace_dir, "Write each run's trace files into this directory");
+  run->callback([options, &exit_code] { exit_code = run_all(*options); });
+}
+
+}  // namespace hil::bench::app

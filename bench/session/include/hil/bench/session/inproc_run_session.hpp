@@ -1,0 +1,40 @@
+#pragma once
+// The in-process InprocSession as a RunSession: lockstep, ground truth straight from the plant,
+// faults applied to the emulator's knobs. Adds nothing to the run, so traces stay bit-identical
+// to driving the InprocSession directly.
+#include "hil/bench/session/inproc_session.hpp"
+#include "hil/bench/session/run_session.hpp"
+
+namespace hil::bench::session {
+
+class InprocRunSession final : public RunSession {
+ public:
+  // Throws std::invalid_argument (from the stack) when the robot cannot be driven.
+  explicit InprocRunSession(const InprocSessionConfig& config) : session_(config) {}
+
+  ConnectResult connect() override { return session_.connect(); }
+  void start(const stack::Step& mission) override { session_.start(mission); }
+  stack::RunState tick() override { return session_.tick(); }
+
+  [[nodiscard]] std::uint64_t now_us() const override { return session_.emulator().now_us(); }
+  [[nodiscard]] const stack::Runner& runner() const override { return session_.runner(); }
+  [[nodiscard]] const ProtocolPlatform& platform() override { return session_.platform(); }
+  [[nodiscard]] const WireLog& wire_log() const override { return session_.endpoint().wire_log(); }
+  [[nodiscard]] transport::Medium medium() const override { return session_.endpoint().medium(); }
+  [[nodiscard]] const std::string& link_spec() const override;
+  [[nodiscard]] std::optional<hilemu_client::TruthSample> truth() const override;
+  [[nodiscard]] std::unique_ptr<faults::FaultApplier> fault_applier(double noise_scale) override;
+  [[nodiscard]] faults::FaultyEndpoint* link_faults() override { return session_.link_faults(); }
+  [[nodiscard]] std::string failure() const override { return {}; }
+
+  [[nodiscard]] InprocSession& session() { return session_; }
+
+ private:
+  InprocSession session_;
+};
+
+// The plant's ground truth in the form sessions hand out.
+[[nodiscard]] hilemu_client::TruthSample truth_sample(const emulator::GroundTruth& truth,
+                                                      std::uint64_t time_us);
+
+}  // namespace hil::bench::session
