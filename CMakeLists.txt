@@ -28,6 +28,10 @@ if(HIL_BUILD_HOST)
   add_subdirectory(transport)
   add_subdirectory(emulator)
   add_subdirectory(bench)
+  # The two executables a user runs sit where an installed tree has them (bin/), at the same
+  # path in every build tree: build/release/bin/hilbench and build/release/bin/hilemu. hilbench
+  # finds the hilemu it spawns next to itself, in both.
+  set_target_properties(hilbench hilemu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
 
 if(HIL_BUILD_TESTS)

@@ -23,5 +23,3 @@ if(GIT_FOUND)
 endif()
 set_property(SOURCE src/record_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              HIL_BENCH_VERSION="${PROJECT_VERSION}" HIL_BENCH_COMMIT="${hil_bench_commit}")
-# Where scripts and tests have always found it (build/release/bench/hilbench).
-set_target_properties(hilbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -1,5 +1,6 @@
 # Installs this build into a scratch prefix and builds a tiny outside project against it with
-# find_package(hilbench): proves the exported package is complete (headers, libraries, Eigen).
+# find_package(hilbench): proves the exported package is complete (headers, libraries, Eigen),
+# and that bin/hilbench and bin/hilemu run.
 add_test(NAME install.consumer_builds_against_installed_tree
   COMMAND ${CMAKE_COMMAND}
     -DHIL_BINARY_DIR=${PROJECT_BINARY_DIR}

@@ -126,18 +126,11 @@ transport::Result<std::filesystem::path> find_hilemu() {
     return Error{ErrorCode::kIo, "cannot tell where this executable is (/proc/self/exe: " +
                                      error.message() + "); pass --hilemu PATH"};
   }
-  const std::filesystem::path dir = self.parent_path();
-  const std::array<std::filesystem::path, 2> candidates{
-      dir / "hilemu",                               // installed side by side
-      dir / ".." / "emulator" / "app" / "hilemu"};  // the build tree, seen from bench/
-  std::string tried;
-  for (const std::filesystem::path& candidate : candidates) {
-    if (is_executable(candidate)) return candidate.lexically_normal();
-    tried += "\n  " + candidate.lexically_normal().string();
-  }
+  const std::filesystem::path candidate = (self.parent_path() / "hilemu").lexically_normal();
+  if (is_executable(candidate)) return candidate;
   return Error{ErrorCode::kDeviceMissing,
-               "no hilemu executable found next to " + self.string() + "; looked at:" + tried +
-                   "\nbuild the hilemu target or pass --hilemu PATH"};
+               "no hilemu executable found next to " + self.string() + " (looked at " +
+                   candidate.string() + "); build the hilemu target or pass --hilemu PATH"};
 }
 
 struct HilemuProcess::State {

@@ -188,7 +188,7 @@ TEST_F(CanplayerIntoHilemu, HilemuAnswersTheHelloAndTurnsTheWheelsAsTheRecordedR
   // 3. hilemu on vcan0, candump listening, canplayer replaying the host's frames in real
   // time (from their recorded gaps), then hilemu stopped so the bus goes quiet.
   hilemu_client::HilemuOptions options;
-  options.executable = std::filesystem::path(HIL_BINARY_DIR) / "emulator/app/hilemu";
+  options.executable = HILEMU_EXE;
   options.arguments = {"--link", "can:vcan0", "--seed", "7", "--robot", plant_file()};
   auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu.ok()) << hilemu.error().message;

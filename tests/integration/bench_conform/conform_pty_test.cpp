@@ -22,8 +22,8 @@ TEST(ConformPty, SpawnsHilemuOnAPtyAndPassesEveryCheck) {
 }
 
 TEST(ConformPty, TheHilemuExecutableCanBeGiven) {
-  const CommandRun run = hilbench("conform --link pty --plant " + plant_file() + " --hilemu " +
-                                  std::string(HIL_BINARY_DIR) + "/emulator/app/hilemu");
+  const CommandRun run =
+      hilbench("conform --link pty --plant " + plant_file() + " --hilemu " + HILEMU_EXE);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("14 passed, 0 failed\n"));
 }

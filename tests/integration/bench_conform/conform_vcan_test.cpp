@@ -13,8 +13,7 @@ using ::testing::HasSubstr;
 
 TEST(ConformVcan, SpawnsHilemuOnVcan0AndPassesEveryCheck) {
   const CommandRun run = hilbench("conform --link can:vcan0 --spawn --seed 7 --plant " +
-                                  plant_file() + " --hilemu " + std::string(HIL_BINARY_DIR) +
-                                  "/emulator/app/hilemu");
+                                  plant_file() + " --hilemu " + HILEMU_EXE);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("PASS telemetry_rates\n"));
   EXPECT_THAT(run.output, HasSubstr("14 passed, 0 failed\n"));

@@ -21,7 +21,7 @@ namespace {
 using std::chrono::milliseconds;
 using ::testing::HasSubstr;
 
-const std::filesystem::path kHilemu = std::filesystem::path(HIL_BINARY_DIR) / "emulator/app/hilemu";
+const std::filesystem::path kHilemu = HILEMU_EXE;
 const std::string kPlant = std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml";
 
 HilemuOptions shell(const std::string& script) {

@@ -13,7 +13,7 @@
 namespace hil::bench::session {
 namespace {
 
-const std::string kHilemu = std::string(HIL_BINARY_DIR) + "/emulator/app/hilemu";
+const std::string kHilemu = HILEMU_EXE;
 
 SessionRequest request_for(const std::string& link) {
   const scenario::Scenario scenario =

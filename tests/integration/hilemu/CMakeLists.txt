@@ -2,6 +2,7 @@
 hil_add_gtest(hil_hilemu_integration_tests LABELS integration
   SOURCES hilemu_pty_test.cpp
   LIBS hil::protocol)
+target_compile_definitions(hil_hilemu_integration_tests PRIVATE HILEMU_EXE="$<TARGET_FILE:hilemu>")
 add_dependencies(hil_hilemu_integration_tests hilemu)
 
 # hilemu over SocketCAN: needs vcan0 up, so only the `vcan` label (run through ci/vcan-uml);
@@ -10,4 +11,5 @@ add_dependencies(hil_hilemu_integration_tests hilemu)
 hil_add_gtest(hil_hilemu_vcan_tests LABELS vcan
   SOURCES hilemu_vcan_test.cpp
   LIBS hil::protocol hil::transport)
+target_compile_definitions(hil_hilemu_vcan_tests PRIVATE HILEMU_EXE="$<TARGET_FILE:hilemu>")
 add_dependencies(hil_hilemu_vcan_tests hilemu)

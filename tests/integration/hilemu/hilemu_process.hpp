@@ -31,7 +31,7 @@ class HilemuProcess {
     posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
     posix_spawn_file_actions_addclose(&actions, out[0]);
     posix_spawn_file_actions_addclose(&actions, err[0]);
-    std::vector<std::string> argv_storage{std::string(HIL_BINARY_DIR) + "/emulator/app/hilemu"};
+    std::vector<std::string> argv_storage{HILEMU_EXE};
     argv_storage.insert(argv_storage.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
     for (auto& argument : argv_storage) {

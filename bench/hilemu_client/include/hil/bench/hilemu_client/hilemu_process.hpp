@@ -21,9 +21,8 @@
 
 namespace hil::bench::hilemu_client {
 
-// Where hilemu is looked for when no path is given, first match wins: next to the running
-// executable (an installed bin/ directory), then the build tree's emulator/app/ seen from
-// bench/. Errors list the places tried and name --hilemu PATH.
+// Where hilemu is looked for when no path is given: next to the running executable (bin/ of an
+// installed tree and of the build tree alike). The error names the place tried and --hilemu PATH.
 [[nodiscard]] transport::Result<std::filesystem::path> find_hilemu();
 
 struct HilemuOptions {
