@@ -7,3 +7,13 @@ set_tests_properties(repo.no_shared_citations PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME repo.includes_point_downward
          COMMAND ${PROJECT_SOURCE_DIR}/ci/check-includes ${PROJECT_SOURCE_DIR})
 set_tests_properties(repo.includes_point_downward PROPERTIES LABELS unit TIMEOUT 60)
+
+# Every row of README.md's command table names what the build makes (label integration: it runs
+# the built hilbench, hilemu and benchmark, and `hilbench conform --link inproc` in full). The
+# table describes the default build, which has the benchmarks.
+if(HIL_BUILD_BENCHMARKS)
+  add_test(NAME repo.readme_commands_run
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR})
+  set_tests_properties(repo.readme_commands_run PROPERTIES LABELS integration TIMEOUT 300)
+endif()
