@@ -1,16 +1,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# hil_add_gtest(<name> LABELS <label>... SOURCES <file>... LIBS <target>...)
+# hil_add_gtest(<name> LABELS <label>... SOURCES <file>... LIBS <target>... [RUNS <executable>...])
 # One executable per test area; every TEST becomes its own CTest test carrying the labels, so
 # `ctest -L unit` or `ctest -L conformance` picks a layer and `ctest -j` spreads the cases.
+# RUNS: the executables the tests start (hilbench, hilemu), built first and passed as
+# HILBENCH_EXE, HILEMU_EXE.
 function(hil_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS;RUNS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
   hil_target_options(${name})
   target_compile_definitions(${name} PRIVATE
     HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  foreach(executable IN LISTS ARG_RUNS)
+    string(TOUPPER ${executable} upper)
+    target_compile_definitions(${name} PRIVATE ${upper}_EXE="$<TARGET_FILE:${executable}>")
+    add_dependencies(${name} ${executable})
+  endforeach()
   # gtest_discover_tests flattens a list given as LABELS, so the labels are set by a script that
   # CTest runs after discovery, on the discovered test list (TEST_INCLUDE_FILES keeps the order).
   gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)

@@ -3,20 +3,15 @@
 # vcan, run through ci/vcan-uml).
 hil_add_gtest(hil_bench_hilemu_process_tests LABELS integration
   SOURCES hilemu_process_test.cpp
-  LIBS hil::bench_hilemu_client hil::transport)
-target_compile_definitions(hil_bench_hilemu_process_tests PRIVATE HILEMU_EXE="$<TARGET_FILE:hilemu>")
-add_dependencies(hil_bench_hilemu_process_tests hilemu)
+  LIBS hil::bench_hilemu_client hil::transport
+  RUNS hilemu)
 
 hil_add_gtest(hil_bench_conform_cli_tests LABELS integration
-  SOURCES conform_pty_test.cpp)
-target_compile_definitions(hil_bench_conform_cli_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>"
-  HILEMU_EXE="$<TARGET_FILE:hilemu>")
-add_dependencies(hil_bench_conform_cli_tests hilbench hilemu)
+  SOURCES conform_pty_test.cpp
+  RUNS hilbench hilemu)
 
 # Need vcan0 up, so only the `vcan` label (ci/vcan-uml); like every vcan test they run alone.
 hil_add_gtest(hil_bench_vcan_tests LABELS vcan
   SOURCES conform_vcan_test.cpp canplayer_hilemu_test.cpp
-  LIBS hil::bench_hilemu_client hil::bench_trace hil::protocol)
-target_compile_definitions(hil_bench_vcan_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>"
-  HILEMU_EXE="$<TARGET_FILE:hilemu>")
-add_dependencies(hil_bench_vcan_tests hilbench hilemu)
+  LIBS hil::bench_hilemu_client hil::bench_trace hil::protocol
+  RUNS hilbench hilemu)

@@ -2,6 +2,5 @@
 # channel (ground truth, plant faults) and connected to as a link the bench did not spawn.
 hil_add_gtest(hil_bench_links_tests LABELS integration
   SOURCES realtime_session_test.cpp
-  LIBS hil::bench_scenario hil::bench_session)
-target_compile_definitions(hil_bench_links_tests PRIVATE HILEMU_EXE="$<TARGET_FILE:hilemu>")
-add_dependencies(hil_bench_links_tests hilemu)
+  LIBS hil::bench_scenario hil::bench_session
+  RUNS hilemu)

@@ -1,6 +1,5 @@
 # CLI tests of the hilbench executable: they run the built binary.
 hil_add_gtest(hilbench_cli_tests LABELS unit
   SOURCES cli_test.cpp
-  LIBS hil::protocol_text)
-target_compile_definitions(hilbench_cli_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
-add_dependencies(hilbench_cli_tests hilbench)
+  LIBS hil::protocol_text
+  RUNS hilbench)

@@ -7,6 +7,5 @@ hil_add_gtest(hil_bench_perf_tests LABELS unit
 # Integration: the quick run spawns hilemu on a pty for the round-trip and jitter parts.
 hil_add_gtest(hilbench_perf_cli_tests LABELS integration
   SOURCES perf_cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(hilbench_perf_cli_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
-add_dependencies(hilbench_perf_cli_tests hilbench hilemu)
+  LIBS nlohmann_json::nlohmann_json
+  RUNS hilbench hilemu)

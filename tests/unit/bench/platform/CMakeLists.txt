@@ -19,6 +19,5 @@ hil_add_gtest(hil_bench_platform_conformance_tests LABELS unit
 # Real time against hilemu as its own process over a pty (a few seconds of wall clock).
 hil_add_gtest(hil_bench_platform_pty_tests LABELS integration
   SOURCES conformance_pty_test.cpp
-  LIBS hil::bench_conformance hil::transport)
-target_compile_definitions(hil_bench_platform_pty_tests PRIVATE HILEMU_EXE="$<TARGET_FILE:hilemu>")
-add_dependencies(hil_bench_platform_pty_tests hilemu)
+  LIBS hil::bench_conformance hil::transport
+  RUNS hilemu)

@@ -43,9 +43,8 @@ hil_add_gtest(hil_bench_recording_tests LABELS unit
 # `hilbench record` and `hilbench replay` as a user runs them: they run the built binary.
 hil_add_gtest(hil_bench_record_cli_tests LABELS unit
   SOURCES record_replay_cli_test.cpp
-  LIBS hil::bench_scenario hil::bench_trace)
-target_compile_definitions(hil_bench_record_cli_tests PRIVATE HILBENCH_EXE="$<TARGET_FILE:hilbench>")
-add_dependencies(hil_bench_record_cli_tests hilbench)
+  LIBS hil::bench_scenario hil::bench_trace
+  RUNS hilbench)
 
 # candump -L logs read back into wire events (the bench's own and one can-utils wrote); one
 # case runs the bundled in-process CAN scenario.
