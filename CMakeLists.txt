@@ -6,7 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# A cross build for a microcontroller builds the protocol codec only: everything else needs an OS.
+# A cross build for a microcontroller builds the protocol codec, the firmware core and the STM32
+# images (stm32/): everything else needs an OS.
 option(HIL_BUILD_HOST "Build the host layers (stack, emulator, bench) and their tests" ON)
 option(HIL_BUILD_TESTS "Build the test suite" ${HIL_BUILD_HOST})
 option(HIL_BUILD_BENCHMARKS "Build the Google Benchmark targets (not part of the test run)" ${HIL_BUILD_HOST})
@@ -32,6 +33,11 @@ if(HIL_BUILD_HOST)
   # path in every build tree: build/release/bin/hilbench and build/release/bin/hilemu. hilbench
   # finds the hilemu it spawns next to itself, in both.
   set_target_properties(hilbench hilemu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+elseif(CMAKE_CROSSCOMPILING)
+  # The firmware images: the core from its own CMakeLists (one list of core sources for hilemu
+  # and the chip), and the STM32 port around it.
+  add_subdirectory(emulator/firmware)
+  add_subdirectory(stm32)
 endif()
 
 if(HIL_BUILD_TESTS)

@@ -10,7 +10,7 @@ HIL_PACKAGES=(
   build-essential cmake ninja-build git pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libbox2d-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm openocd
   clang-14 libclang-rt-14-dev
   user-mode-linux kmod iproute2 can-utils python3-can socat procps util-linux
   chromium libxml2-utils zlib1g-dev python3

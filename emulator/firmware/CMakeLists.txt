@@ -20,6 +20,8 @@ add_library(hil_firmware STATIC
   src/can_link.cpp
   src/firmware_core.cpp
   src/command_handlers.cpp
+  src/mcu_faults.cpp
+  src/plant_exchange.cpp
   src/telemetry.cpp
 )
 add_library(hil::firmware ALIAS hil_firmware)

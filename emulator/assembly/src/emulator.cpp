@@ -9,10 +9,6 @@ namespace {
 
 constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
 
-// While the MCU is held in reset the plant still advances in steps of one BEMF slot, the
-// longest step it takes while the firmware runs.
-constexpr std::uint64_t kHeldStepUs = 1250;
-
 void hash_bytes(std::uint64_t& hash, const void* data, std::size_t size) {
   const auto* bytes = static_cast<const std::uint8_t*>(data);
   for (std::size_t i = 0; i < size; ++i) {
@@ -80,14 +76,14 @@ bool Emulator::Board::can_send(const hil::protocol::CanFrame& frame) {
 
 Emulator::Emulator(const PlantConfig& plant_config,
                    const firmware::FirmwareConfig& firmware_config, std::uint64_t seed)
-    : plant_(plant_config, seed), board_(plant_), core_(board_, firmware_config) {}
+    : plant_(plant_config, seed),
+      board_(plant_),
+      core_(board_, firmware_config),
+      mcu_(core_, board_) {}
 
 std::uint64_t Emulator::next_event_us() const {
-  if (held_in_reset_) {
-    return board_.now_us + kHeldStepUs;
-  }
   const auto now32 = static_cast<std::uint32_t>(board_.now_us);
-  const auto ahead = static_cast<std::int32_t>(core_.next_event_us() - now32);
+  const auto ahead = static_cast<std::int32_t>(mcu_.next_event_us() - now32);
   return ahead > 0 ? board_.now_us + static_cast<std::uint64_t>(ahead) : board_.now_us;
 }
 
@@ -100,41 +96,21 @@ void Emulator::advance_to(std::uint64_t t_us) {
       plant_.advance(static_cast<std::uint32_t>(target_us - board_.now_us));
       board_.now_us = target_us;
     }
-    if (target_us == event_us && !held_in_reset_) {
-      core_.service();
+    if (target_us == event_us) {
+      mcu_.service();
     }
   }
 }
 
 void Emulator::set_held_in_reset(bool held) {
-  if (held == held_in_reset_) {
-    return;
-  }
-  held_in_reset_ = held;
-  if (!held) {
-    core_.reset();
-    return;
-  }
-  // What the UART or CAN controller had received is lost with the MCU's state.
-  board_.serial_to_firmware.clear();
-  board_.can_to_firmware.clear();
-  for (std::uint8_t port = 0; port < firmware::kMotorPorts; ++port) {
-    board_.set_bridge(port, firmware::BridgeState::kCoast, 0);
-  }
-}
-
-void Emulator::set_link_watchdog_tripped(bool tripped) {
-  if (tripped == watchdog_forced_) {
-    return;
-  }
-  watchdog_forced_ = tripped;
-  if (tripped && !held_in_reset_) {
-    core_.trip_link_watchdog();
+  if (mcu_.set_held_in_reset(held)) {
+    board_.serial_to_firmware.clear();
+    board_.can_to_firmware.clear();
   }
 }
 
 void Emulator::host_write_serial(std::span<const std::uint8_t> bytes) {
-  if (host_input_lost()) {
+  if (mcu_.host_input_lost()) {
     return;
   }
   board_.serial_to_firmware.insert(board_.serial_to_firmware.end(), bytes.begin(), bytes.end());
@@ -146,7 +122,7 @@ void Emulator::host_read_serial(std::vector<std::uint8_t>& out) {
 }
 
 void Emulator::host_send_can(const hil::protocol::CanFrame& frame) {
-  if (host_input_lost()) {
+  if (mcu_.host_input_lost()) {
     return;
   }
   board_.can_to_firmware.push_back(frame);
@@ -167,8 +143,8 @@ std::uint64_t Emulator::state_hash() const {
   hash_value(hash, board_.now_us);
   hash_value(hash, core_.status_flags());
   hash_value(hash, core_.uptime_us());
-  hash_value(hash, held_in_reset_);
-  hash_value(hash, watchdog_forced_);
+  hash_value(hash, mcu_.held_in_reset());
+  hash_value(hash, mcu_.link_watchdog_forced());
   const firmware::MotorControl& motors = core_.motors();
   for (std::uint8_t port = 0; port < firmware::kMotorPorts; ++port) {
     const firmware::MotorChannel& channel = motors.channel(port);

@@ -11,6 +11,7 @@
 #include "hil/emulator/firmware/firmware_config.hpp"
 #include "hil/emulator/firmware/firmware_core.hpp"
 #include "hil/emulator/firmware/hardware.hpp"
+#include "hil/emulator/firmware/mcu_faults.hpp"
 #include "hil/emulator/plant.hpp"
 #include "hil/protocol/can_frame.hpp"
 
@@ -39,19 +40,14 @@ class Emulator {
   void host_send_can(const hil::protocol::CanFrame& frame);
   bool host_receive_can(hil::protocol::CanFrame& frame);
 
-  // Power-on reset of the firmware (fault injection); the plant keeps moving.
-  void reset_firmware() { core_.reset(); }
-  // Holds the MCU in reset (fault injection): while held it runs nothing, sends nothing and
-  // loses what the host sends, and its H-bridge pins float, so every motor coasts. Released,
-  // it boots as after a power-on reset (the host must handshake again).
+  // Fault injection into the MCU (firmware::McuFaults): a power-on reset of the firmware while
+  // the plant keeps moving; held in reset (what the UART or CAN controller had received is
+  // lost with the MCU's state); a forced link-watchdog trip.
+  void reset_firmware() { mcu_.reset_firmware(); }
   void set_held_in_reset(bool held);
-  bool held_in_reset() const { return held_in_reset_; }
-  // Trips the firmware's link watchdog now and keeps the host silent while `tripped` (fault
-  // injection): the motors coast and the link-watchdog flag is raised, telemetry goes on,
-  // and what the host sends is lost until the trip is released; then the next heartbeat or
-  // command ends the trip as after a real silence.
-  void set_link_watchdog_tripped(bool tripped);
-  bool link_watchdog_forced() const { return watchdog_forced_; }
+  bool held_in_reset() const { return mcu_.held_in_reset(); }
+  void set_link_watchdog_tripped(bool tripped) { mcu_.set_link_watchdog_tripped(tripped); }
+  bool link_watchdog_forced() const { return mcu_.link_watchdog_forced(); }
 
   // Hash over the plant's state, the firmware's control state and every byte or frame the
   // firmware has sent: equal hashes mean equal runs.
@@ -87,14 +83,10 @@ class Emulator {
     std::uint64_t sent_hash = 14695981039346656037ULL;  // FNV-1a over everything sent
   };
 
-  // While held in reset or with the watchdog forced, nothing the host sends arrives.
-  bool host_input_lost() const { return held_in_reset_ || watchdog_forced_; }
-
   Plant plant_;
   Board board_;
   firmware::FirmwareCore core_;
-  bool held_in_reset_ = false;
-  bool watchdog_forced_ = false;
+  firmware::McuFaults mcu_;
 };
 
 }  // namespace hil::emulator
