@@ -6,6 +6,8 @@ add_executable(hilemu
   src/control_channel.cpp
   src/link_pump.cpp
   src/main.cpp
+  src/pil_plant.cpp
+  src/pil_server.cpp
   src/plant_overrides.cpp
   src/pty_symlink.cpp
   src/served_link.cpp

@@ -80,7 +80,7 @@ constexpr std::array<const char*, 12> kPlantFaultKeys = {
     "battery_extra_resistance_ohm", "battery_voltage_drop_v", "low_friction_patches_enabled"};
 
 // A plant_faults record is the whole fault state: a knob it leaves out is healthy.
-std::string apply_plant_faults(const json& record, Emulator& emulator) {
+std::string apply_plant_faults(const json& record, ControlTarget& target) {
   for (const auto& item : record.items()) {
     bool known = false;
     for (const char* key : kPlantFaultKeys) known = known || item.key() == key;
@@ -102,12 +102,12 @@ std::string apply_plant_faults(const json& record, Emulator& emulator) {
                   read_bool(record, "low_friction_patches_enabled",
                             faults.low_friction_patches_enabled, error);
   if (!ok) return error;
-  emulator.plant().faults() = faults;
+  target.plant().faults() = faults;
   return {};
 }
 
 // The held-in-reset and watchdog-trip states as a whole; a key left out is off.
-std::string apply_firmware_faults(const json& record, Emulator& emulator) {
+std::string apply_firmware_faults(const json& record, ControlTarget& target) {
   for (const auto& item : record.items()) {
     if (item.key() != "type" && item.key() != "held_in_reset" && item.key() != "link_watchdog_tripped") {
       return "unknown key '" + item.key() + "' in a firmware_faults record";
@@ -120,8 +120,8 @@ std::string apply_firmware_faults(const json& record, Emulator& emulator) {
       !read_bool(record, "link_watchdog_tripped", tripped, error)) {
     return error;
   }
-  emulator.set_held_in_reset(held);
-  emulator.set_link_watchdog_tripped(tripped);
+  target.set_held_in_reset(held);
+  target.set_link_watchdog_tripped(tripped);
   return {};
 }
 
@@ -133,7 +133,7 @@ ControlChannel::ControlChannel(int in_fd, int out_fd, std::uint64_t truth_period
   ::fcntl(out_fd_, F_SETFL, ::fcntl(out_fd_, F_GETFL) | O_NONBLOCK);
 }
 
-std::string ControlChannel::apply_record(std::string_view line, Emulator& emulator) {
+std::string ControlChannel::apply_record(std::string_view line, ControlTarget& target) {
   const json record = json::parse(line, nullptr, false);
   if (record.is_discarded() || !record.is_object()) return "not a JSON object";
   if (!record.contains("type") || !record.at("type").is_string()) {
@@ -141,18 +141,18 @@ std::string ControlChannel::apply_record(std::string_view line, Emulator& emulat
            "\"reset_firmware\"";
   }
   const std::string type = record.at("type").get<std::string>();
-  if (type == "plant_faults") return apply_plant_faults(record, emulator);
+  if (type == "plant_faults") return apply_plant_faults(record, target);
   if (type == "reset_firmware") {
     if (record.size() != 1) return "a reset_firmware record has no other keys";
-    emulator.reset_firmware();
+    target.reset_firmware();
     return {};
   }
-  if (type == "firmware_faults") return apply_firmware_faults(record, emulator);
+  if (type == "firmware_faults") return apply_firmware_faults(record, target);
   return "unknown record type '" + type +
          "'; hilemu takes plant_faults, firmware_faults and reset_firmware";
 }
 
-bool ControlChannel::receive(Emulator& emulator) {
+bool ControlChannel::receive(ControlTarget& target) {
   std::array<char, 4096> buffer{};
   bool open = true;
   for (;;) {
@@ -170,7 +170,7 @@ bool ControlChannel::receive(Emulator& emulator) {
     const std::string_view line(pending_input_.data() + start, end - start);
     start = end + 1;
     if (line.empty()) continue;
-    if (std::string error = apply_record(line, emulator); !error.empty()) {
+    if (std::string error = apply_record(line, target); !error.empty()) {
       ++rejected_;
       std::cerr << "hilemu: control record refused: " << error << ": " << line << '\n';
       write_line(json{{"type", "error"}, {"message", error}}.dump());
@@ -180,12 +180,12 @@ bool ControlChannel::receive(Emulator& emulator) {
   return open;
 }
 
-std::string ControlChannel::truth_record(const Emulator& emulator) {
-  const GroundTruth truth = emulator.plant().ground_truth();
+std::string ControlChannel::truth_record(const ControlTarget& target) {
+  const GroundTruth truth = target.plant().ground_truth();
   json wheels = json::array();
   for (std::size_t i = 0; i < truth.wheel_count; ++i) wheels.push_back(truth.wheels[i].angular_speed_rad_s);
   return json{{"type", "truth"},
-              {"time_us", emulator.now_us()},
+              {"time_us", target.now_us()},
               {"x_m", truth.pose_world.x_m},
               {"y_m", truth.pose_world.y_m},
               {"heading_rad", truth.pose_world.heading_rad},
@@ -193,9 +193,19 @@ std::string ControlChannel::truth_record(const Emulator& emulator) {
       .dump();
 }
 
-void ControlChannel::send_truth(const Emulator& emulator) {
-  write_line(truth_record(emulator));
-  next_truth_us_ = emulator.now_us() + truth_period_us_;
+void ControlChannel::send_truth(const ControlTarget& target) {
+  write_line(truth_record(target));
+  next_truth_us_ = target.now_us() + truth_period_us_;
+}
+
+void ControlChannel::send_firmware_cost(const FirmwareCost& cost) {
+  write_line(json{{"type", "firmware_cost"},
+                  {"events", cost.events},
+                  {"instructions", cost.instructions},
+                  {"instructions_per_event_max", cost.max_per_event},
+                  {"simulated_ms", cost.milliseconds},
+                  {"instructions_per_ms_max", cost.max_per_ms}}
+                 .dump());
 }
 
 void ControlChannel::write_line(const std::string& line) {

@@ -8,7 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "hil/emulator/emulator.hpp"
+#include "control_target.hpp"
+#include "pil_plant.hpp"
 
 namespace hil::emulator::app {
 
@@ -18,21 +19,24 @@ class ControlChannel {
   ControlChannel(int in_fd, int out_fd, std::uint64_t truth_period_us);
 
   // Applies every complete record that has arrived. False once the controller closed its end
-  // (stdin at end of file): nobody is left to use the emulator.
-  bool receive(Emulator& emulator);
+  // (stdin at end of file): nobody is left to use the robot.
+  bool receive(ControlTarget& target);
 
-  // Simulated time of the next truth record; the loop advances the emulator to it exactly.
+  // Simulated time of the next truth record; the loop advances the robot to it exactly.
   [[nodiscard]] std::uint64_t next_truth_us() const { return next_truth_us_; }
-  // Writes the record for the emulator's present and schedules the next one.
-  void send_truth(const Emulator& emulator);
+  // Writes the record for the target's present and schedules the next one.
+  void send_truth(const ControlTarget& target);
+
+  // The running cost of the firmware image's events on the chip (hilemu --pil-channel).
+  void send_firmware_cost(const FirmwareCost& cost);
 
   [[nodiscard]] std::uint64_t dropped_records() const { return dropped_; }
   [[nodiscard]] std::uint64_t rejected_records() const { return rejected_; }
 
-  // One input record applied to the emulator; empty on success, else what was wrong with it.
-  [[nodiscard]] static std::string apply_record(std::string_view line, Emulator& emulator);
-  // The truth record of the emulator's present, without the newline.
-  [[nodiscard]] static std::string truth_record(const Emulator& emulator);
+  // One input record applied to the target; empty on success, else what was wrong with it.
+  [[nodiscard]] static std::string apply_record(std::string_view line, ControlTarget& target);
+  // The truth record of the target's present, without the newline.
+  [[nodiscard]] static std::string truth_record(const ControlTarget& target);
 
  private:
   void write_line(const std::string& line);

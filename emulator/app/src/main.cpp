@@ -18,6 +18,7 @@
 #include "hil/emulator/emulator.hpp"
 #include "hil/transport/link_spec.hpp"
 #include "link_pump.hpp"
+#include "pil_server.hpp"
 #include "plant_overrides.hpp"
 #include "pty_symlink.hpp"
 #include "served_link.hpp"
@@ -73,6 +74,7 @@ struct Options {
   app::PlantOverrides overrides;
   std::string control = "none";
   std::uint32_t truth_period_ms = 10;
+  std::string pil_channel;
 };
 
 // What the real-time loop reports for hilemu's closing line.
@@ -93,6 +95,7 @@ struct PacingStats {
 transport::Status run_real_time(hil::emulator::Emulator& emulator, app::LinkPump& pump,
                                 transport::Endpoint& endpoint, app::ControlChannel* control,
                                 PacingStats& stats) {
+  app::EmulatorTarget target(emulator);
   const auto start = std::chrono::steady_clock::now();
   bool readable = true;  // the host may have written before the first pass
   while (g_stop_requested == 0) {
@@ -117,13 +120,13 @@ transport::Status run_real_time(hil::emulator::Emulator& emulator, app::LinkPump
     // The control input is read once per truth period, not every pass: each read is a system
     // call, a slow trap inside User-Mode Linux; faults apply within one truth period.
     if (control != nullptr && control->next_truth_us() <= target_us) {
-      if (!control->receive(emulator)) {
+      if (!control->receive(target)) {
         std::cerr << "hilemu: the controller closed the control channel; stopping\n";
         break;
       }
       while (control->next_truth_us() <= target_us) {
         emulator.advance_to(control->next_truth_us());
-        control->send_truth(emulator);
+        control->send_truth(target);
       }
     }
     emulator.advance_to(target_us);
@@ -142,6 +145,26 @@ transport::Status run_real_time(hil::emulator::Emulator& emulator, app::LinkPump
     readable = *waited;
   }
   return transport::Done{};
+}
+
+hil::emulator::firmware::FirmwareConfig firmware_config(const Options& options) {
+  hil::emulator::firmware::FirmwareConfig firmware;
+  firmware.watchdog_timeout_ms = options.watchdog_timeout_ms;
+  firmware.speed_mode_at_boot = options.speed_mode_at_boot;
+  return firmware;
+}
+
+// Serves the plant to the firmware image in QEMU over the plant channel, until a signal.
+int serve_pil(const Options& options) {
+  hil::emulator::PlantConfig plant = hil::emulator::load_plant_config(options.robot);
+  app::apply_overrides(options.overrides, plant);
+  install_signal_handlers();
+  std::optional<app::ControlChannel> control;
+  if (options.control == "stdio") {
+    control.emplace(STDIN_FILENO, STDOUT_FILENO, options.truth_period_ms * 1000ULL);
+  }
+  const app::PilOptions pil{options.pil_channel, options.seed, firmware_config(options)};
+  return app::serve_pil(pil, plant, control ? &*control : nullptr, g_stop_requested);
 }
 
 // Opens the link (and the --pty-link symlink), builds the emulator and serves until a signal.
@@ -163,10 +186,8 @@ int serve(const Options& options, const transport::LinkSpec& spec) {
     symlink.emplace(std::move(created).value());
   }
   app::LinkPump pump(*link->endpoint);
-  hil::emulator::firmware::FirmwareConfig firmware;
+  hil::emulator::firmware::FirmwareConfig firmware = firmware_config(options);
   firmware.link = pump.link_kind();
-  firmware.watchdog_timeout_ms = options.watchdog_timeout_ms;
-  firmware.speed_mode_at_boot = options.speed_mode_at_boot;
   hil::emulator::Emulator emulator(plant, firmware, options.seed);
 
   // Before the ready line: a client may send SIGTERM as soon as it has read it.
@@ -232,6 +253,12 @@ int main(int argc, char** argv) {
                  "with --control stdio: simulated time between ground-truth records")
       ->check(CLI::Range(1U, 1000U))
       ->capture_default_str();
+  cli.add_option("--pil-channel", options.pil_channel,
+                 "serve the plant to the firmware image running in QEMU (stm32/pil) instead of "
+                 "serving a link: creates the FIFOs DIR/to_plant and DIR/to_firmware, prints DIR "
+                 "as the first line, and paces the image's simulated time to the wall clock; "
+                 "the host talks to QEMU's USART1. See docs/firmware-board.md")
+      ->check(CLI::ExistingDirectory);
   cli.footer("Exit status: 0 stopped by SIGINT/SIGTERM (or, with --control stdio, stdin closed), "
              "1 the link failed while serving, "
              "2 bad arguments, plant file or device.");
@@ -241,6 +268,19 @@ int main(int argc, char** argv) {
     return cli.exit(error) == 0 ? 0 : kExitUsage;
   }
 
+  if (!options.pil_channel.empty()) {
+    if (cli.get_option("--link")->count() > 0 || !options.pty_link.empty()) {
+      std::cerr << "hilemu: --pil-channel serves the plant, not a link: drop --link and "
+                   "--pty-link (the host connects to QEMU's USART1)\n";
+      return kExitUsage;
+    }
+    try {
+      return serve_pil(options);
+    } catch (const std::runtime_error& failure) {
+      std::cerr << "hilemu: " << failure.what() << '\n';
+      return kExitUsage;
+    }
+  }
   const auto spec = transport::parse_link_spec(options.link);
   if (!spec) {
     std::cerr << "hilemu: --link: " << spec.error().message << "; " << app::kServedLinkForms

@@ -72,7 +72,7 @@ RequestBytes encode(const Request& request) {
 bool decode(const RequestBytes& bytes, Request& request) {
   Reader in(bytes);
   const std::uint8_t op = in.u8();
-  if (op < static_cast<std::uint8_t>(Op::kHello) || op > static_cast<std::uint8_t>(Op::kReadDigital)) {
+  if (op < static_cast<std::uint8_t>(Op::kHello) || op > static_cast<std::uint8_t>(Op::kReadSensorPorts)) {
     return false;
   }
   request.op = static_cast<Op>(op);
@@ -99,7 +99,7 @@ ReplyBytes encode(const Reply& reply) {
   out.u8(static_cast<std::uint8_t>(reply.status));
   out.u8(reply.mcu_faults);
   out.u8(reply.speed_mode_at_boot ? 1U : 0U);
-  out.u8(reply.digital ? 1U : 0U);
+  out.u8(0);
   out.u32(reply.time_us);
   out.u32(reply.watchdog_timeout_ms);
   out.u16(reply.terminals.high_counts);
@@ -109,6 +109,8 @@ ReplyBytes encode(const Reply& reply) {
   for (const float value : reply.imu.gyro_dps) out.f32(value);
   for (const float value : reply.imu.accel_m_s2) out.f32(value);
   out.f32(reply.imu.heading_cw_deg);
+  for (const std::uint16_t counts : reply.analog) out.u16(counts);
+  out.u16(reply.digital_bits);
   return bytes;
 }
 
@@ -122,7 +124,7 @@ bool decode(const ReplyBytes& bytes, Reply& reply) {
   reply.status = static_cast<Status>(status);
   reply.mcu_faults = in.u8();
   reply.speed_mode_at_boot = in.u8() != 0U;
-  reply.digital = in.u8() != 0U;
+  in.u8();
   reply.time_us = in.u32();
   reply.watchdog_timeout_ms = in.u32();
   reply.terminals.high_counts = in.u16();
@@ -132,6 +134,8 @@ bool decode(const ReplyBytes& bytes, Reply& reply) {
   for (float& value : reply.imu.gyro_dps) value = in.f32();
   for (float& value : reply.imu.accel_m_s2) value = in.f32();
   reply.imu.heading_cw_deg = in.f32();
+  for (std::uint16_t& counts : reply.analog) counts = in.u16();
+  reply.digital_bits = in.u16();
   return true;
 }
 

@@ -29,9 +29,21 @@ bool Usart::write(const std::uint8_t* data, std::size_t size) {
   for (std::size_t i = 0; i < size; ++i) {
     tx_.push(data[i]);
   }
-  const chip::CriticalSection section;  // the handler clears the same bit when the ring empties
-  chip::reg(base_ + r::kCr1) |= r::kCr1TxEmptyInterrupt;
+  const chip::CriticalSection section;  // the handler feeds the data register too
+  feed_transmitter();
   return true;
+}
+
+void Usart::feed_transmitter() {
+  std::uint8_t byte = 0;
+  while ((chip::reg(base_ + r::kSr) & r::kSrTxEmpty) != 0U) {
+    if (!tx_.pop(byte)) {
+      chip::reg(base_ + r::kCr1) &= ~r::kCr1TxEmptyInterrupt;
+      return;
+    }
+    chip::reg(base_ + r::kDr) = byte;
+  }
+  chip::reg(base_ + r::kCr1) |= r::kCr1TxEmptyInterrupt;
 }
 
 void Usart::discard_input() {
@@ -49,16 +61,8 @@ void Usart::on_interrupt() {
       overruns_ = overruns_ + 1U;
     }
   }
-  if ((chip::reg(base_ + r::kCr1) & r::kCr1TxEmptyInterrupt) == 0U) {
-    return;
-  }
-  std::uint8_t byte = 0;
-  while ((chip::reg(base_ + r::kSr) & r::kSrTxEmpty) != 0U) {
-    if (!tx_.pop(byte)) {
-      chip::reg(base_ + r::kCr1) &= ~r::kCr1TxEmptyInterrupt;
-      return;
-    }
-    chip::reg(base_ + r::kDr) = byte;
+  if ((chip::reg(base_ + r::kCr1) & r::kCr1TxEmptyInterrupt) != 0U) {
+    feed_transmitter();
   }
 }
 

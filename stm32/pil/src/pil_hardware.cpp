@@ -31,12 +31,20 @@ std::uint16_t PilHardware::read_battery_adc() { return read(ex::Op::kReadBattery
 
 fw::ImuSample PilHardware::read_imu() { return read(ex::Op::kReadImu, 0).imu; }
 
+const ex::Reply& PilHardware::sensor_ports() {
+  if (!sensor_ports_valid_) {
+    sensor_ports_ = read(ex::Op::kReadSensorPorts, 0);
+    sensor_ports_valid_ = true;
+  }
+  return sensor_ports_;
+}
+
 std::uint16_t PilHardware::read_analog(std::uint8_t channel) {
-  return read(ex::Op::kReadAnalog, channel).counts;
+  return channel < fw::kAnalogPorts ? sensor_ports().analog[channel] : 0;
 }
 
 bool PilHardware::read_digital(std::uint8_t channel) {
-  return read(ex::Op::kReadDigital, channel).digital;
+  return channel < fw::kDigitalPorts && ((sensor_ports().digital_bits >> channel) & 1U) != 0U;
 }
 
 std::size_t PilHardware::serial_read(std::uint8_t* buffer, std::size_t capacity) {

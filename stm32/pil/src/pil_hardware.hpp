@@ -20,7 +20,10 @@ class PilHardware final : public emulator::firmware::Hardware {
   // A request carrying the bridges as the core last set them.
   emulator::firmware::exchange::Request request(emulator::firmware::exchange::Op op,
                                                 std::uint8_t channel = 0) const;
-  void set_now(std::uint32_t now_us) { now_us_ = now_us; }
+  void set_now(std::uint32_t now_us) {
+    now_us_ = now_us;
+    sensor_ports_valid_ = false;
+  }
 
   std::uint32_t micros() const override { return now_us_; }
   void set_bridge(std::uint8_t port, emulator::firmware::BridgeState state,
@@ -38,11 +41,15 @@ class PilHardware final : public emulator::firmware::Hardware {
  private:
   emulator::firmware::exchange::Reply read(emulator::firmware::exchange::Op op,
                                            std::uint8_t channel);
+  // The sensor ports of this event, fetched together on the first read (kReadSensorPorts).
+  const emulator::firmware::exchange::Reply& sensor_ports();
 
   PlantLink& plant_;
   drivers::Usart& usart_;
   std::uint32_t now_us_ = 0;
   std::array<emulator::firmware::exchange::Bridge, emulator::firmware::kMotorPorts> bridges_{};
+  emulator::firmware::exchange::Reply sensor_ports_{};
+  bool sensor_ports_valid_ = false;
 };
 
 }  // namespace hil::stm32::pil

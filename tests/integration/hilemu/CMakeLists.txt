@@ -11,3 +11,13 @@ hil_add_gtest(hil_hilemu_vcan_tests LABELS vcan
   SOURCES hilemu_vcan_test.cpp
   LIBS hil::protocol hil::transport
   RUNS hilemu)
+
+# The STM32 image in qemu-system-arm with hilemu serving its plant (label qemu, its own ci/test
+# stage after ci/firmware-images has built the image).
+set(HIL_STM32_PIL_IMAGE "${PROJECT_SOURCE_DIR}/build/cortex-m4/stm32/hil_stm32_pil.elf"
+  CACHE FILEPATH "the processor-in-the-loop firmware image the qemu tests run")
+hil_add_gtest(hil_hilemu_pil_tests LABELS qemu
+  SOURCES hilemu_pil_test.cpp
+  LIBS hil::protocol
+  RUNS hilemu)
+target_compile_definitions(hil_hilemu_pil_tests PRIVATE HIL_STM32_PIL_IMAGE="${HIL_STM32_PIL_IMAGE}")

@@ -1,6 +1,6 @@
 #pragma once
-// Starts hilemu as a child process, reads the device line it prints first, stops it with a
-// signal and reports its exit status.
+// Starts hilemu (or another executable, such as qemu-system-arm) as a child process, reads the
+// line it prints first, stops it with a signal and reports its exit status.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -19,7 +19,10 @@ namespace hil::test {
 
 class HilemuProcess {
  public:
-  explicit HilemuProcess(const std::vector<std::string>& arguments) {
+  explicit HilemuProcess(const std::vector<std::string>& arguments)
+      : HilemuProcess(HILEMU_EXE, arguments) {}
+
+  HilemuProcess(const std::string& executable, const std::vector<std::string>& arguments) {
     int out[2];
     int err[2];
     if (::pipe(out) != 0 || ::pipe(err) != 0) {
@@ -31,14 +34,14 @@ class HilemuProcess {
     posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
     posix_spawn_file_actions_addclose(&actions, out[0]);
     posix_spawn_file_actions_addclose(&actions, err[0]);
-    std::vector<std::string> argv_storage{HILEMU_EXE};
+    std::vector<std::string> argv_storage{executable};
     argv_storage.insert(argv_storage.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
     for (auto& argument : argv_storage) {
       argv.push_back(argument.data());
     }
     argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
+    if (posix_spawnp(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
       pid_ = -1;
     }
     posix_spawn_file_actions_destroy(&actions);

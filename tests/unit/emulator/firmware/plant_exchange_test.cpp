@@ -42,8 +42,9 @@ TEST(PlantExchange, AReplyRoundTripsBitExactly) {
   reply.speed_mode_at_boot = true;
   reply.terminals = {4095, 17};
   reply.counts = 2048;
-  reply.digital = true;
   reply.imu = {{1.5F, -0.25F, 1e-7F}, {9.80665F, -3.0F, 0.0F}, 359.99F};
+  reply.analog = {0, 1, 2, 3, 4093, 4094, 4095, 7};
+  reply.digital_bits = 0x8001;
   ex::Reply decoded;
   ASSERT_TRUE(ex::decode(ex::encode(reply), decoded));
   EXPECT_EQ(decoded.status, ex::Status::kReached);
@@ -54,12 +55,13 @@ TEST(PlantExchange, AReplyRoundTripsBitExactly) {
   EXPECT_EQ(decoded.terminals.high_counts, 4095);
   EXPECT_EQ(decoded.terminals.low_counts, 17);
   EXPECT_EQ(decoded.counts, 2048);
-  EXPECT_TRUE(decoded.digital);
   for (std::size_t axis = 0; axis < 3; ++axis) {
     EXPECT_EQ(decoded.imu.gyro_dps[axis], reply.imu.gyro_dps[axis]);
     EXPECT_EQ(decoded.imu.accel_m_s2[axis], reply.imu.accel_m_s2[axis]);
   }
   EXPECT_EQ(decoded.imu.heading_cw_deg, 359.99F);
+  EXPECT_EQ(decoded.analog, reply.analog);
+  EXPECT_EQ(decoded.digital_bits, 0x8001);
 }
 
 TEST(PlantExchange, BytesThatAreNotARecordAreRefused) {

@@ -23,8 +23,9 @@ enum class Op : std::uint8_t {
   kReadTerminals,  // channel = motor port
   kReadBattery,
   kReadImu,
-  kReadAnalog,     // channel = analog port
-  kReadDigital,    // channel = digital port
+  // Every digital port, then every analog port, in port order: the core reads them all at each
+  // sensor-input tick, so one exchange gives the plant the same calls in the same order.
+  kReadSensorPorts,
 };
 
 struct Bridge {
@@ -61,13 +62,15 @@ struct Reply {
   bool speed_mode_at_boot = false;
   // readings
   TerminalSample terminals{};
-  std::uint16_t counts = 0;  // battery or analog ADC counts
-  bool digital = false;
+  std::uint16_t counts = 0;  // battery ADC counts
   ImuSample imu{};
+  // kReadSensorPorts
+  std::array<std::uint16_t, kAnalogPorts> analog{};
+  std::uint16_t digital_bits = 0;  // bit n: digital port n
 };
 
 inline constexpr std::size_t kRequestBytes = 32;
-inline constexpr std::size_t kReplyBytes = 48;
+inline constexpr std::size_t kReplyBytes = 68;
 using RequestBytes = std::array<std::uint8_t, kRequestBytes>;
 using ReplyBytes = std::array<std::uint8_t, kReplyBytes>;
 

@@ -2,8 +2,11 @@
 // The host's serial link: a USART at 8N1 with interrupt-driven ring buffers both ways. The
 // receive interrupt moves every byte into the receive ring; a write puts a whole frame into the
 // transmit ring (or nothing, when it does not fit: the host's deframer then sees a frame lost,
-// never a cut one) and the transmit-empty interrupt sends it. Nothing here waits on a flag, so
-// the driver also runs where the USART is emulated (QEMU: TXE always reads set, BRR is ignored).
+// never a cut one), feeds the data register while it is empty, and leaves the rest to the
+// transmit-empty interrupt. Nothing here waits on a flag, so the driver also runs where the USART
+// is emulated: QEMU's TXE always reads set (a write sends the whole frame at once) and its
+// transmit-empty interrupt is raised only together with a receive, so a write must not count on
+// it; BRR is ignored there.
 #include <cstddef>
 #include <cstdint>
 
@@ -31,6 +34,9 @@ class Usart {
   std::uint32_t receive_overruns() const { return overruns_; }
 
  private:
+  // Data register from the transmit ring while it takes bytes; the interrupt for the rest.
+  void feed_transmitter();
+
   static constexpr std::size_t kReceiveBytes = 1024;
   static constexpr std::size_t kTransmitBytes = 4096;
 
