@@ -27,6 +27,20 @@ class ControlChannel {
   // Writes the record for the target's present and schedules the next one.
   void send_truth(const ControlTarget& target);
 
+  // Before the target moves on to target_us: once a truth record is due by then, applies the
+  // input that arrived and writes every due truth record, advancing the target exactly to each
+  // one's time with advance_to. False once the controller closed its end.
+  template <class AdvanceTo>
+  bool run_to(std::uint64_t target_us, ControlTarget& target, AdvanceTo&& advance_to) {
+    if (next_truth_us_ > target_us) return true;
+    if (!receive(target)) return false;
+    while (next_truth_us_ <= target_us) {
+      advance_to(next_truth_us_);
+      send_truth(target);
+    }
+    return true;
+  }
+
   // The running cost of the firmware image's events on the chip (hilemu --pil-channel).
   void send_firmware_cost(const FirmwareCost& cost);
 

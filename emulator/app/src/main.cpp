@@ -119,15 +119,10 @@ transport::Status run_real_time(hil::emulator::Emulator& emulator, app::LinkPump
     const std::uint64_t target_us = std::min(now_us, reachable_us);
     // The control input is read once per truth period, not every pass: each read is a system
     // call, a slow trap inside User-Mode Linux; faults apply within one truth period.
-    if (control != nullptr && control->next_truth_us() <= target_us) {
-      if (!control->receive(target)) {
-        std::cerr << "hilemu: the controller closed the control channel; stopping\n";
-        break;
-      }
-      while (control->next_truth_us() <= target_us) {
-        emulator.advance_to(control->next_truth_us());
-        control->send_truth(target);
-      }
+    if (control != nullptr &&
+        !control->run_to(target_us, target, [&](std::uint64_t t_us) { emulator.advance_to(t_us); })) {
+      std::cerr << "hilemu: the controller closed the control channel; stopping\n";
+      break;
     }
     emulator.advance_to(target_us);
     if (auto sent = pump.transmit(emulator); !sent) return sent;

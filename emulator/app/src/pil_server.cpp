@@ -152,6 +152,14 @@ int serve_pil(const PilOptions& options, const PlantConfig& plant_config, Contro
     }
     if (request.op != ex::Op::kAdvance) {
       if (request.op == ex::Op::kHello) {
+        if (started) {
+          // One image per channel: a second hello is another QEMU on the same FIFOs, or an
+          // image that restarted, and either would take the other's replies.
+          std::cerr << "hilemu: a second hello on the plant channel (another QEMU on " << options.directory
+                    << ", or the image restarted); stopping\n";
+          status = 1;
+          break;
+        }
         start = Clock::now();
         started = true;
       }
@@ -184,15 +192,10 @@ int serve_pil(const PilOptions& options, const PlantConfig& plant_config, Contro
       }
       slipped_us += present_us - target_us - kMaxLagUs;
     }
-    if (control != nullptr && control->next_truth_us() <= target_us) {
-      if (!control->receive(plant)) {
-        std::cerr << "hilemu: the controller closed the control channel; stopping\n";
-        break;
-      }
-      while (control->next_truth_us() <= target_us) {
-        plant.advance_to(control->next_truth_us());
-        control->send_truth(plant);
-      }
+    if (control != nullptr &&
+        !control->run_to(target_us, plant, [&](std::uint64_t t_us) { plant.advance_to(t_us); })) {
+      std::cerr << "hilemu: the controller closed the control channel; stopping\n";
+      break;
     }
     plant.advance_to(target_us);
     if (control != nullptr && plant.now_us() >= next_cost_us) {

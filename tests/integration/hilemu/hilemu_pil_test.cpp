@@ -51,16 +51,26 @@ class HilemuPilTest : public ::testing::Test {
   }
 
   void TearDown() override {
-    client_.reset();
     if (hilemu_) {
       const auto status = hilemu_->stop(SIGTERM, milliseconds(3000));
       EXPECT_EQ(status, 0) << hilemu_->stderr_text();
     }
     if (qemu_) {
-      // The image ends QEMU itself when the plant channel closes.
-      EXPECT_EQ(qemu_->wait_exit(milliseconds(3000)), 0) << qemu_->stderr_text();
+      EXPECT_EQ(wait_for_qemu(), 0) << qemu_->stderr_text();
     }
+    client_.reset();
     std::filesystem::remove_all(directory_);
+  }
+
+  // The image ends QEMU itself once the plant channel closes. Until then the host keeps
+  // reading: QEMU writes the USART's bytes to the pty with its lock held, so a pty nobody
+  // reads would stall it (a bench must do the same; docs/firmware-board.md).
+  std::optional<int> wait_for_qemu() {
+    for (int turn = 0; turn < 30; ++turn) {
+      if (client_) client_->pump(milliseconds(100));
+      if (const auto status = qemu_->wait_exit(milliseconds(10))) return status;
+    }
+    return std::nullopt;
   }
 
   void handshake() {
@@ -139,7 +149,7 @@ TEST_F(HilemuPilTest, StoppingThePlantEndsQemuAndReportsTheFirmwareCost) {
   ASSERT_EQ(hilemu_->stop(SIGTERM, milliseconds(3000)), 0);
   const std::string log = hilemu_->stderr_text();
   EXPECT_NE(log.find("firmware cost on the chip"), std::string::npos) << log;
-  EXPECT_EQ(qemu_->wait_exit(milliseconds(3000)), 0) << qemu_->stderr_text();
+  EXPECT_EQ(wait_for_qemu(), 0) << qemu_->stderr_text();
   hilemu_.reset();
   qemu_.reset();
 }
