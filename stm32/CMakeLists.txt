@@ -34,8 +34,8 @@ target_include_directories(hil_stm32_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(hil_stm32_drivers PUBLIC hil_stm32_chip)
 hil_target_options(hil_stm32_drivers)
 
+# The settings both images share, on an image target defined with add_executable.
 function(hil_stm32_image name)
-  add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS ${HIL_STM32_LINKER_SCRIPT})
   target_link_libraries(${name} PRIVATE hil_stm32_startup hil_stm32_drivers hil::firmware)
   target_link_options(${name} PRIVATE -nostartfiles -T${HIL_STM32_LINKER_SCRIPT}
@@ -43,14 +43,16 @@ function(hil_stm32_image name)
   hil_target_options(${name})
 endfunction()
 
-hil_stm32_image(hil_stm32_board
+add_executable(hil_stm32_board
   board/src/board_hardware.cpp
   board/src/main.cpp)
+hil_stm32_image(hil_stm32_board)
 
-hil_stm32_image(hil_stm32_pil
+add_executable(hil_stm32_pil
   pil/src/idle.cpp
   pil/src/instruction_counter.cpp
   pil/src/main.cpp
   pil/src/pil_hardware.cpp
   pil/src/plant_link.cpp
   pil/src/semihosting.cpp)
+hil_stm32_image(hil_stm32_pil)
