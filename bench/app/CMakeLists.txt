@@ -4,6 +4,7 @@ add_executable(hilbench
   src/frame_command.cpp
   src/frame_budget.cpp
   src/conform_command.cpp
+  src/link_option.cpp
   src/run_command.cpp
   src/record_command.cpp
   src/replay_command.cpp

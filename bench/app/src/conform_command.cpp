@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "link_option.hpp"
 #include "hil/bench/conformance/conformance.hpp"
 #include "hil/bench/hilemu_client/hilemu_process.hpp"
 #include "hil/emulator/plant.hpp"
@@ -22,7 +23,7 @@ namespace hil::bench::app {
 namespace {
 
 struct ConformArgs {
-  std::string link = "inproc";
+  std::optional<transport::LinkSpec> link;  // nothing: inproc
   std::string plant_file;
   std::string inproc_medium = "serial";
   std::uint64_t seed = 1;
@@ -62,24 +63,24 @@ int conform_over_link(const transport::LinkSpec& spec) {
   return result.ok() ? kExitOk : kExitFailures;
 }
 
-// What hilemu serves for the spec, or nothing (with the message printed) when the bench cannot
-// start hilemu on it.
-std::optional<std::string> hilemu_link(const transport::LinkSpec& spec) {
-  if (std::holds_alternative<transport::PtySpawnLink>(spec)) return "pty";
-  if (const auto* can = std::get_if<transport::CanLink>(&spec)) return "can:" + can->interface;
+// Whether the bench can start hilemu serving the spec; if not, says so.
+bool hilemu_can_serve(const transport::LinkSpec& spec) {
+  if (std::holds_alternative<transport::PtySpawnLink>(spec) ||
+      std::holds_alternative<transport::CanLink>(spec)) {
+    return true;
+  }
   std::fprintf(stderr,
                "hilbench conform: --spawn starts hilemu on a CAN interface the bench shares with "
                "it (--link can:IFACE --spawn); for a serial line use --link pty, which spawns "
                "hilemu on a pty of its own; --link %s talks to a firmware already running\n",
                transport::to_string(spec).c_str());
-  return std::nullopt;
+  return false;
 }
 
 // hilemu on the link's other end for the duration of the suite. A crashed or unclean hilemu
 // fails the run even if every check passed before it went.
 int conform_with_hilemu(const ConformArgs& args, const transport::LinkSpec& spec) {
-  const std::optional<std::string> served = hilemu_link(spec);
-  if (!served) return kExitBadInput;
+  if (!hilemu_can_serve(spec)) return kExitBadInput;
   if (args.plant_file.empty()) {
     std::fprintf(stderr,
                  "hilbench conform: spawning hilemu needs its plant: add --plant FILE (e.g. "
@@ -88,7 +89,7 @@ int conform_with_hilemu(const ConformArgs& args, const transport::LinkSpec& spec
   }
   hilemu_client::HilemuOptions options;
   options.executable = args.hilemu_path;
-  options.arguments = {"--link", *served, "--robot", args.plant_file, "--seed",
+  options.arguments = {"--link", transport::to_string(spec), "--robot", args.plant_file, "--seed",
                        std::to_string(args.seed)};
   auto hilemu = hilemu_client::HilemuProcess::start(options);
   if (!hilemu) {
@@ -115,12 +116,8 @@ int conform_with_hilemu(const ConformArgs& args, const transport::LinkSpec& spec
 }
 
 int run_conform(const ConformArgs& args) {
-  auto spec = transport::parse_link_spec(args.link);
-  if (!spec) {
-    std::fprintf(stderr, "hilbench conform: %s\n", spec.error().message.c_str());
-    return kExitBadInput;
-  }
-  if (std::holds_alternative<transport::InprocLink>(*spec)) {
+  const transport::LinkSpec spec = args.link.value_or(transport::InprocLink{});
+  if (std::holds_alternative<transport::InprocLink>(spec)) {
     if (args.spawn) {
       std::fprintf(stderr, "hilbench conform: --link inproc runs the emulator in this process; "
                            "drop --spawn, or use --link pty to run hilemu as its own process\n");
@@ -128,10 +125,10 @@ int run_conform(const ConformArgs& args) {
     }
     return conform_in_process(args);
   }
-  if (args.spawn || std::holds_alternative<transport::PtySpawnLink>(*spec)) {
-    return conform_with_hilemu(args, *spec);
+  if (args.spawn || std::holds_alternative<transport::PtySpawnLink>(spec)) {
+    return conform_with_hilemu(args, spec);
   }
-  return conform_over_link(*spec);
+  return conform_over_link(spec);
 }
 
 }  // namespace
@@ -144,7 +141,7 @@ void add_conform_command(CLI::App& app, int& exit_code) {
       "hilemu over a pty or vcan (started by the bench or already running), or a real board on "
       "a serial port. Exit 0 all passed, 1 failures, 2 usage or configuration errors. On a real "
       "robot, lift the wheels: motor 0 is driven with small duties.");
-  cmd->add_option("--link", args->link,
+  add_link_option(*cmd, args->link,
                   "inproc, pty (the bench starts hilemu on a new pty), pty:PATH, "
                   "serial:DEVICE@BAUD or can:IFACE (default inproc)");
   cmd->add_option("--plant", args->plant_file,

@@ -84,7 +84,7 @@ int record(const RecordOptions& options) {
   scenario->expect.compare.reset();
   sc::RunOptions run_options;
   run_options.seed = options.seed;
-  run_options.link = "inproc";  // a golden recording must be reproducible bit for bit
+  run_options.link = transport::InprocLink{};  // a golden recording must be reproducible bit for bit
   sc::RunResult result = sc::run_scenario(*scenario, run_options);
   if (!result.ok()) return fail(result.error().message, kExitBadInput);
   const trace::Trace& trace = result.trace();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "link_option.hpp"
 #include "hil/bench/report/console.hpp"
 #include "hil/bench/report/html.hpp"
 #include "hil/bench/report/junit.hpp"
@@ -33,7 +34,7 @@ namespace sc = hil::bench::scenario;
 
 struct RunCommandOptions {
   std::vector<std::string> paths;
-  std::string link;
+  std::optional<hil::transport::LinkSpec> link;
   std::optional<std::uint64_t> seed;
   unsigned seeds = 1;
   std::string shard;
@@ -60,18 +61,18 @@ int usage_error(const std::string& what) {
 
 // Why runs on `link` cannot go in parallel, or nothing. In process and over spawned ptys every
 // run has its own emulator; one device or bus serves one run at a time.
-std::optional<std::string> parallel_error(const std::string& link) {
-  const auto spec = hil::transport::parse_link_spec(link);
-  if (!spec || std::holds_alternative<hil::transport::InprocLink>(*spec) ||
-      std::holds_alternative<hil::transport::PtySpawnLink>(*spec)) {
+std::optional<std::string> parallel_error(const hil::transport::LinkSpec& link) {
+  if (std::holds_alternative<hil::transport::InprocLink>(link) ||
+      std::holds_alternative<hil::transport::PtySpawnLink>(link)) {
     return std::nullopt;
   }
-  if (std::holds_alternative<hil::transport::CanLink>(*spec)) {
-    return "-j above 1 with --link " + link +
+  const std::string text = hil::transport::to_string(link);
+  if (std::holds_alternative<hil::transport::CanLink>(link)) {
+    return "-j above 1 with --link " + text +
            ": every spawned hilemu is board node 1 on the same bus, so parallel runs would "
            "drive each other's robots; use -j 1 (or --link pty for parallel runs)";
   }
-  return "-j above 1 with --link " + link +
+  return "-j above 1 with --link " + text +
          ": one device serves one run at a time; use -j 1 (or --link pty for parallel runs)";
 }
 
@@ -116,7 +117,7 @@ JobOutcome run_job(const RunCommandOptions& options, const Job& job, bool severa
   const auto started = std::chrono::steady_clock::now();
   sc::RunOptions run_options;
   run_options.seed = job.seed;
-  if (!options.link.empty()) run_options.link = options.link;
+  run_options.link = options.link;
   sc::RunResult result = sc::run_scenario(*job.scenario, run_options);
   if (!result.ok()) return {std::nullopt, result.error().message};
   report::RunRecord record;
@@ -134,11 +135,8 @@ int run_all(const RunCommandOptions& options) {
   if (options.paths.empty()) return usage_error("give scenario files or directories to run");
   if (options.seeds == 0) return usage_error("--seeds must be at least 1");
   if (options.jobs == 0) return usage_error("-j must be at least 1");
-  if (!options.link.empty()) {
-    if (auto problem = sc::link_support_error(options.link)) return usage_error(*problem);
-    if (options.jobs > 1) {
-      if (auto problem = parallel_error(options.link)) return usage_error(*problem);
-    }
+  if (options.link && options.jobs > 1) {
+    if (auto problem = parallel_error(*options.link)) return usage_error(*problem);
   }
   const sc::SuiteListing listing = sc::discover_scenarios(options.paths);
   if (!listing.error.empty()) return usage_error(listing.error);
@@ -212,7 +210,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunCommandOptions>();
   CLI::App* run = app.add_subcommand("run", "Run scenario files (directories: every *.yaml inside, sorted)");
   run->add_option("paths", options->paths, "Scenario files or directories");
-  run->add_option("--link", options->link,
+  add_link_option(*run, options->link,
                   "Link to run on, overriding the scenarios' (inproc): inproc | pty (spawns hilemu "
                   "on a fresh pty per run) | can:IFACE (spawns hilemu on IFACE) | pty:PATH | "
                   "serial:DEVICE@BAUD (a firmware already running: no ground truth, no plant "

@@ -23,9 +23,10 @@ constexpr std::chrono::milliseconds kAnswerBound{100};
 constexpr std::chrono::milliseconds kWriteTimeout{100};
 
 session::SessionRequest request_for(const scenario::Scenario& scenario,
-                                    const std::filesystem::path& hilemu, const std::string& link) {
+                                    const std::filesystem::path& hilemu,
+                                    const transport::LinkSpec& link) {
   session::SessionRequest request;
-  request.link_spec = link;
+  request.link = link;
   request.emulator.plant = scenario.plant;
   request.emulator.firmware = scenario.firmware;
   request.emulator.robot = scenario.robot;
@@ -60,18 +61,19 @@ bool await(session::MessageLink& link, transport::Endpoint& endpoint, Done done,
   return seen;
 }
 
-RoundTrip round_trip_over(const session::SessionRequest& request, const std::string& served,
-                          bool pty, std::size_t samples) {
+// Spawns hilemu serving request.link (pty or can:IFACE) and talks to it without the stack.
+RoundTrip round_trip_over(const session::SessionRequest& request, std::size_t samples) {
   RoundTrip out;
   hilemu_client::HilemuOptions options;
   options.executable = request.hilemu;
-  options.arguments = session::hilemu_arguments(request, served);
+  options.arguments = session::hilemu_arguments(request, request.link);
   options.control_channel = true;  // hilemu_arguments asks for one; unused here
   auto process = hilemu_client::HilemuProcess::start(options);
   if (!process) {
     out.error = process.error().message;
     return out;
   }
+  const bool pty = std::holds_alternative<transport::PtySpawnLink>(request.link);
   const transport::LinkSpec client = pty ? transport::LinkSpec(transport::PtyPathLink{process->device()})
                                          : transport::LinkSpec(transport::CanLink{process->device()});
   auto endpoint = transport::open_link(client);
@@ -122,7 +124,7 @@ RoundTrip round_trip_over(const session::SessionRequest& request, const std::str
 
 RoundTrip measure_pty_round_trip(const scenario::Scenario& scenario,
                                  const std::filesystem::path& hilemu, std::size_t samples) {
-  return round_trip_over(request_for(scenario, hilemu, "pty"), "pty", true, samples);
+  return round_trip_over(request_for(scenario, hilemu, transport::PtySpawnLink{}), samples);
 }
 
 RoundTrip measure_can_round_trip(const scenario::Scenario& scenario,
@@ -135,14 +137,14 @@ RoundTrip measure_can_round_trip(const scenario::Scenario& scenario,
     out.error = probe.error().message;
     return out;
   }
-  return round_trip_over(request_for(scenario, hilemu, "can:" + interface), "can:" + interface,
-                         false, samples);
+  return round_trip_over(request_for(scenario, hilemu, transport::CanLink{interface}), samples);
 }
 
 ControlJitter measure_control_jitter(const scenario::Scenario& scenario,
                                      const std::filesystem::path& hilemu, double max_s) {
   ControlJitter out;
-  auto opened = session::open_realtime_session(request_for(scenario, hilemu, "pty"));
+  auto opened =
+      session::open_realtime_session(request_for(scenario, hilemu, transport::PtySpawnLink{}));
   if (!opened) {
     out.error = opened.error().message;
     return out;

@@ -22,8 +22,6 @@ namespace {
 
 using detail::RunObservation;
 
-constexpr const char* kInprocLink = "inproc";
-
 stack::Step mission_of(const Scenario& scenario) {
   std::vector<stack::Step> steps;
   for (const MissionStep& step : scenario.mission) steps.push_back(step.step);
@@ -35,7 +33,7 @@ trace::TraceHeader header_of(const Scenario& scenario, std::uint64_t seed,
   trace::TraceHeader header;
   header.scenario = scenario.name;
   header.seed = seed;
-  header.link_spec = session.link_spec();
+  header.link_spec = transport::to_string(session.link_spec());
   header.robot = scenario.robot_file;
   header.plant = scenario.plant_file;
   header.sample_period_us = scenario.sample_period_us;
@@ -124,7 +122,8 @@ trace::Trace assemble(const Scenario& scenario, std::uint64_t seed, detail::Reco
   std::vector<std::string> failures;
   if (std::string broken = session.failure(); !broken.empty()) failures.push_back(broken);
   const Scenario checked =
-      run.has_truth ? scenario : detail::without_truth_expectations(scenario, session.link_spec(), failures);
+      run.has_truth ? scenario : detail::without_truth_expectations(
+                                        scenario, transport::to_string(session.link_spec()), failures);
   trace.verdict.failures = detail::check_expectations(checked, run, step_failures);
   trace.verdict.failures.insert(trace.verdict.failures.begin(), failures.begin(), failures.end());
   scenario::append_recording_failures(checked, trace);
@@ -146,13 +145,15 @@ class NoPlantApplier final : public faults::FaultApplier {
   void apply(const faults::FirmwareFaultState&) override {}
 };
 
-std::optional<std::string> plant_faults_without_plant(const Scenario& scenario, const std::string& link) {
+std::optional<std::string> plant_faults_without_plant(const Scenario& scenario,
+                                                      const transport::LinkSpec& link) {
   for (std::size_t i = 0; i < scenario.faults.size(); ++i) {
     if (std::holds_alternative<faults::LinkFault>(scenario.faults[i].spec)) continue;
     return "fault " + std::to_string(i + 1) + " (" +
            std::string(faults::fault_kind_name(scenario.faults[i].spec)) +
            ") needs the emulator's plant or firmware, which only the in-process link and a "
-           "spawned hilemu reach (this run uses " + link + "); use --link pty or --link inproc";
+           "spawned hilemu reach (this run uses " + transport::to_string(link) +
+           "); use --link pty or --link inproc";
   }
   return std::nullopt;
 }
@@ -160,11 +161,13 @@ std::optional<std::string> plant_faults_without_plant(const Scenario& scenario, 
 // The scenario's map file as the loader resolved it, for a spawned hilemu; empty: the plant
 // file's own map. (The loaded scenario keeps the map, not its file.)
 transport::Result<std::unique_ptr<session::RunSession>> open_session(
-    const Scenario& scenario, const std::string& link, const session::InprocSessionConfig& config) {
-  if (link == kInprocLink) return std::unique_ptr<session::RunSession>(
-      std::make_unique<session::InprocRunSession>(config));
+    const Scenario& scenario, const transport::LinkSpec& link,
+    const session::InprocSessionConfig& config) {
+  if (std::holds_alternative<transport::InprocLink>(link)) {
+    return std::unique_ptr<session::RunSession>(std::make_unique<session::InprocRunSession>(config));
+  }
   session::SessionRequest request;
-  request.link_spec = link;
+  request.link = link;
   request.emulator = config;
   request.plant_file = scenario.plant.source;
   request.map_file = scenario.map_file;
@@ -175,16 +178,7 @@ transport::Result<std::unique_ptr<session::RunSession>> open_session(
 
 }  // namespace
 
-std::optional<std::string> link_support_error(const std::string& link) {
-  auto spec = transport::parse_link_spec(link);
-  if (!spec) return spec.error().message;
-  return std::nullopt;
-}
-
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
-  if (auto problem = link_support_error(options.link.value_or(scenario.link))) {
-    return RunError{scenario.file + ": " + *problem};
-  }
   const std::uint64_t seed = options.seed.value_or(scenario.seed);
   session::InprocSessionConfig config;
   config.plant = scenario.plant;
@@ -193,7 +187,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   config.seed = seed;
   config.log_wire = true;
   if (faults::has_link_faults(scenario.faults)) config.link_faults = faults::CanBusConfig{};
-  const std::string link = options.link.value_or(scenario.link);
+  const transport::LinkSpec link = options.link.value_or(scenario.link);
   std::unique_ptr<session::RunSession> session;
   try {
     auto opened = open_session(scenario, link, config);

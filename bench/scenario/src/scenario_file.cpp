@@ -8,6 +8,7 @@
 
 #include "hil/emulator/plant/map.hpp"
 #include "hil/stack/robot_file.hpp"
+#include "hil/transport/link_spec.hpp"
 #include "parse.hpp"
 
 namespace hil::bench::scenario {
@@ -66,6 +67,12 @@ void check_robot_matches_plant(Fields& root, const Scenario& scenario) {
   }
 }
 
+transport::LinkSpec parse_link(Fields& root) {
+  auto spec = transport::parse_link_spec(root.text("link"));
+  if (!spec) root.fail("link", spec.error().message);
+  return *spec;
+}
+
 Scenario parse_root(Fields& root, const std::string& base_dir, const std::string& name) {
   const std::int64_t format = root.integer("format", 0, 1000);
   if (format != kScenarioFileFormat) {
@@ -94,7 +101,8 @@ Scenario parse_root(Fields& root, const std::string& base_dir, const std::string
   root.accept("map");
   detail::parse_wiring(root, scenario.plant);
   parse_emulator(root, scenario);
-  scenario.link = root.text("link", std::string("inproc"));
+  if (root.has("link")) scenario.link = parse_link(root);
+  root.accept("link");
   scenario.max_duration_s = root.quantity("max_duration", Unit::time, Range::positive, 30.0);
   scenario.sample_period_us = static_cast<std::uint64_t>(
       std::llround(root.quantity("sample_period", Unit::time, Range::positive, 0.02) * 1e6));

@@ -15,11 +15,6 @@ hilemu_client::TruthSample truth_sample(const emulator::GroundTruth& truth, std:
   return sample;
 }
 
-const std::string& InprocRunSession::link_spec() const {
-  static const std::string kInproc = "inproc";
-  return kInproc;
-}
-
 std::optional<hilemu_client::TruthSample> InprocRunSession::truth() const {
   return truth_sample(session_.emulator().plant().ground_truth(), session_.emulator().now_us());
 }

@@ -90,7 +90,7 @@ ConnectResult RealtimeSession::connect() {
   if (platform_->handshake() == HandshakeState::agreed && control_ && !control_->truth()) {
     state = "handshake agreed, but hilemu's control channel sent no ground truth";
   }
-  return {false, "the firmware on " + link_spec_ + " (" + tap_->description() +
+  return {false, "the firmware on " + transport::to_string(link_spec_) + " (" + tap_->description() +
                      ") did not complete the handshake within " +
                      std::to_string(connect_timeout_us_ / 1000U) + " ms of real time (" + state +
                      "); check that the board runs and the robot's motor ports are wired"};

@@ -14,7 +14,7 @@ RealtimeSessionConfig realtime_config(const SessionRequest& request) {
   RealtimeSessionConfig config;
   config.robot = request.emulator.robot;
   config.platform = request.emulator.platform;
-  config.link_spec = request.link_spec;
+  config.link_spec = request.link;
   config.link_faults = request.emulator.link_faults;
   return config;
 }
@@ -31,7 +31,7 @@ Opened connect_to(const transport::LinkSpec& spec, const SessionRequest& request
                                            std::move(hilemu));
 }
 
-Opened spawn(const SessionRequest& request, const std::string& served, bool pty) {
+Opened spawn(const SessionRequest& request, const transport::LinkSpec& served) {
   hilemu_client::HilemuOptions options;
   options.executable = request.hilemu;
   options.arguments = hilemu_arguments(request, served);
@@ -39,16 +39,18 @@ Opened spawn(const SessionRequest& request, const std::string& served, bool pty)
   auto process = hilemu_client::HilemuProcess::start(options);
   if (!process) return process.error();
   const transport::LinkSpec client =
-      pty ? transport::LinkSpec(transport::PtyPathLink{process->device()})
+      std::holds_alternative<transport::PtySpawnLink>(served)
+          ? transport::LinkSpec(transport::PtyPathLink{process->device()})
           : transport::LinkSpec(transport::CanLink{process->device()});
   return connect_to(client, request, std::move(process).value());
 }
 
 }  // namespace
 
-std::vector<std::string> hilemu_arguments(const SessionRequest& request, const std::string& link) {
+std::vector<std::string> hilemu_arguments(const SessionRequest& request,
+                                          const transport::LinkSpec& served) {
   const InprocSessionConfig& emulator = request.emulator;
-  std::vector<std::string> arguments{"--link", link, "--robot", request.plant_file,
+  std::vector<std::string> arguments{"--link", transport::to_string(served), "--robot", request.plant_file,
                                      "--seed", std::to_string(emulator.seed),
                                      "--watchdog-timeout-ms",
                                      std::to_string(emulator.firmware.watchdog_timeout_ms),
@@ -68,8 +70,6 @@ std::vector<std::string> hilemu_arguments(const SessionRequest& request, const s
 }
 
 Opened open_realtime_session(const SessionRequest& request) {
-  auto spec = transport::parse_link_spec(request.link_spec);
-  if (!spec) return spec.error();
   return std::visit(
       [&](const auto& link) -> Opened {
         using T = std::decay_t<decltype(link)>;
@@ -77,15 +77,14 @@ Opened open_realtime_session(const SessionRequest& request) {
           return transport::Error{transport::ErrorCode::kInvalidSpec,
                                   "the in-process link has no real-time session; build an "
                                   "InprocSession for it"};
-        } else if constexpr (std::is_same_v<T, transport::PtySpawnLink>) {
-          return spawn(request, "pty", true);
-        } else if constexpr (std::is_same_v<T, transport::CanLink>) {
-          return spawn(request, "can:" + link.interface, false);
+        } else if constexpr (std::is_same_v<T, transport::PtySpawnLink> ||
+                             std::is_same_v<T, transport::CanLink>) {
+          return spawn(request, link);
         } else {
-          return connect_to(*spec, request, std::nullopt);
+          return connect_to(link, request, std::nullopt);
         }
       },
-      *spec);
+      request.link);
 }
 
 }  // namespace hil::bench::session

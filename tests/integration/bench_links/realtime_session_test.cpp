@@ -15,14 +15,14 @@ namespace {
 
 const std::string kHilemu = HILEMU_EXE;
 
-SessionRequest request_for(const std::string& link) {
+SessionRequest request_for(const transport::LinkSpec& link) {
   const scenario::Scenario scenario =
       scenario::load_scenario_file(std::string(HIL_SOURCE_DIR) +
                                        "/fixtures/scenarios/wheel_order/mecanum_forward.yaml",
                                    "mecanum_forward")
           .scenario;
   SessionRequest request;
-  request.link_spec = link;
+  request.link = link;
   request.emulator.plant = scenario.plant;
   request.emulator.firmware = scenario.firmware;
   request.emulator.robot = scenario.robot;
@@ -53,7 +53,7 @@ stack::RunState drive(RealtimeSession& session, double cm) {
 }
 
 TEST(RealtimeSession, SpawnedHilemuDrivesInRealTimeWithGroundTruth) {
-  auto session = connected(request_for("pty"));
+  auto session = connected(request_for(transport::PtySpawnLink{}));
   ASSERT_TRUE(session);
   ASSERT_TRUE(session->truth().has_value());
   const double start_x_m = session->truth()->pose_world.x_m;
@@ -71,7 +71,7 @@ TEST(RealtimeSession, SpawnedHilemuDrivesInRealTimeWithGroundTruth) {
 }
 
 TEST(RealtimeSession, PlantFaultsReachTheSpawnedHilemu) {
-  auto session = connected(request_for("pty"));
+  auto session = connected(request_for(transport::PtySpawnLink{}));
   ASSERT_TRUE(session);
   auto applier = session->fault_applier(1.0);
   ASSERT_TRUE(applier);
@@ -88,20 +88,20 @@ TEST(RealtimeSession, PlantFaultsReachTheSpawnedHilemu) {
 TEST(RealtimeSession, ALinkTheBenchDidNotSpawnHasNoTruthAndNoPlant) {
   hilemu_client::HilemuOptions options;
   options.executable = kHilemu;
-  options.arguments = {"--link", "pty", "--robot", request_for("pty").plant_file};
+  options.arguments = {"--link", "pty", "--robot", request_for(transport::PtySpawnLink{}).plant_file};
   auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu) << hilemu.error().message;
-  auto session = connected(request_for("pty:" + hilemu->device()));
+  auto session = connected(request_for(transport::PtyPathLink{hilemu->device()}));
   ASSERT_TRUE(session);
   EXPECT_FALSE(session->truth().has_value());
   EXPECT_EQ(session->fault_applier(1.0), nullptr);
-  EXPECT_EQ(session->link_spec(), "pty:" + hilemu->device());
+  EXPECT_EQ(session->link_spec(), transport::LinkSpec{transport::PtyPathLink{hilemu->device()}});
 }
 
 TEST(RealtimeSession, ARefusedControlRecordBreaksTheChannelSayingWhy) {
   hilemu_client::HilemuOptions options;
   options.executable = kHilemu;
-  options.arguments = {"--link", "pty", "--robot", request_for("pty").plant_file, "--control", "stdio"};
+  options.arguments = {"--link", "pty", "--robot", request_for(transport::PtySpawnLink{}).plant_file, "--control", "stdio"};
   options.control_channel = true;
   auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu) << hilemu.error().message;

@@ -15,7 +15,7 @@ namespace {
 RealtimeSessionConfig config() {
   RealtimeSessionConfig out;
   out.robot = stack::load_robot_file(std::string(HIL_SOURCE_DIR) + "/fixtures/robots/mecanum.yaml").config;
-  out.link_spec = "test-link";
+  out.link_spec = transport::PtyPathLink{"/dev/test-link"};
   out.connect_timeout_us = 200'000;
   return out;
 }

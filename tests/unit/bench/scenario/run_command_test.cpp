@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -37,7 +38,8 @@ Outcome run(std::vector<std::string> args) {
   testing::internal::CaptureStderr();
   try {
     cli.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError&) {
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "hilbench: %s\n", e.what());  // as main() reports it
     exit_code = kExitBadInput;
   }
   Outcome outcome;

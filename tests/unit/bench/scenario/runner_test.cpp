@@ -121,13 +121,10 @@ TEST(ScenarioRunner, CanFirmwareLinkRecordsFramesForACandumpLog) {
   EXPECT_THAT(files.value().back().bytes, HasSubstr(") can0 "));
 }
 
-TEST(ScenarioRunner, ALinkThatDoesNotParseOrOpenIsARunErrorSayingWhich) {
-  const RunResult bogus = run_scenario(bundled("wheel_order/mecanum_forward"),
-                                       RunOptions{std::nullopt, std::string("bogus")});
-  ASSERT_FALSE(bogus.ok());
-  EXPECT_THAT(bogus.error().message, HasSubstr("link 'bogus'"));
-  const RunResult missing = run_scenario(bundled("wheel_order/mecanum_forward"),
-                                         RunOptions{std::nullopt, std::string("pty:/nonexistent/pty")});
+TEST(ScenarioRunner, ALinkThatDoesNotOpenIsARunErrorSayingWhich) {
+  const RunResult missing =
+      run_scenario(bundled("wheel_order/mecanum_forward"),
+                   RunOptions{std::nullopt, transport::PtyPathLink{"/nonexistent/pty"}});
   ASSERT_FALSE(missing.ok());
   EXPECT_THAT(missing.error().message, HasSubstr("/nonexistent/pty"));
 }

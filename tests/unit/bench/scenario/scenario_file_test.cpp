@@ -20,7 +20,7 @@ using ::testing::StartsWith;
 TEST(ScenarioFile, ValidFileLoadsWithUnitsConverted) {
   const Scenario s = test::parse(kValidMecanum).scenario;
   EXPECT_EQ(s.name, "test");
-  EXPECT_EQ(s.link, "inproc");
+  EXPECT_EQ(s.link, transport::LinkSpec{transport::InprocLink{}});
   EXPECT_EQ(s.seed, 1U);
   EXPECT_DOUBLE_EQ(s.max_duration_s, 10.0);
   EXPECT_EQ(s.sample_period_us, 20'000U);
@@ -162,6 +162,13 @@ TEST(ScenarioFile, WiringOverrideIsChecked) {
               HasSubstr("wheel front_left is driven by two ports"));
   EXPECT_THAT(load_error(replaced(kValidMecanum, "{port: 2, wheel: back_left}", "{port: 2, wheel: left}")),
               HasSubstr("'left' is not a wheel of this plant"));
+}
+
+TEST(ScenarioFile, TheLinkIsParsedWhenTheFileLoads) {
+  const std::string can = replaced(kValidMecanum, "max_duration:", "link: can:vcan1\nmax_duration:");
+  EXPECT_EQ(test::parse(can).scenario.link, transport::LinkSpec{transport::CanLink{"vcan1"}});
+  const std::string bogus = replaced(kValidMecanum, "max_duration:", "link: bogus:x\nmax_duration:");
+  EXPECT_THAT(load_error(bogus), StartsWith("test.yaml:11:7: link: link 'bogus:x': unknown link kind"));
 }
 
 TEST(ScenarioFile, InvalidYamlNamesTheLine) {

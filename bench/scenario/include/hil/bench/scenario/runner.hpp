@@ -11,12 +11,13 @@
 
 #include "hil/bench/scenario/scenario.hpp"
 #include "hil/bench/trace/trace.hpp"
+#include "hil/transport/link_spec.hpp"
 
 namespace hil::bench::scenario {
 
 struct RunOptions {
   std::optional<std::uint64_t> seed;  // overrides the scenario's emulator.seed
-  std::optional<std::string> link;    // overrides the scenario's link
+  std::optional<transport::LinkSpec> link;  // overrides the scenario's link
 };
 
 // A run that could not happen at all (an unsupported link, a fault the in-process link cannot
@@ -38,9 +39,6 @@ class RunResult {
  private:
   std::variant<trace::Trace, RunError> state_;
 };
-
-// Why scenarios cannot run on `link` (what and what to do), or nothing when they can.
-[[nodiscard]] std::optional<std::string> link_support_error(const std::string& link);
 
 [[nodiscard]] RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
 

@@ -14,6 +14,7 @@
 #include "hil/emulator/plant.hpp"
 #include "hil/stack/robot_config.hpp"
 #include "hil/stack/step.hpp"
+#include "hil/transport/link_spec.hpp"
 
 namespace hil::bench::scenario {
 
@@ -108,7 +109,7 @@ struct Scenario {
   emulator::firmware::FirmwareConfig firmware;
   std::uint64_t seed = 1;
   double noise_scale = 1.0;  // multiplies every sensor noise of the plant
-  std::string link = "inproc";
+  transport::LinkSpec link = transport::InprocLink{};  // `--link` replaces it
   double max_duration_s = 60.0;
   std::uint64_t sample_period_us = 20'000;
   faults::FaultTimeline faults;

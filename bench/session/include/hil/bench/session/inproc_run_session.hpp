@@ -21,7 +21,7 @@ class InprocRunSession final : public RunSession {
   [[nodiscard]] const ProtocolPlatform& platform() override { return session_.platform(); }
   [[nodiscard]] const WireLog& wire_log() const override { return session_.endpoint().wire_log(); }
   [[nodiscard]] transport::Medium medium() const override { return session_.endpoint().medium(); }
-  [[nodiscard]] const std::string& link_spec() const override;
+  [[nodiscard]] const transport::LinkSpec& link_spec() const override { return link_spec_; }
   [[nodiscard]] std::optional<hilemu_client::TruthSample> truth() const override;
   [[nodiscard]] std::unique_ptr<faults::FaultApplier> fault_applier(double noise_scale) override;
   [[nodiscard]] faults::FaultyEndpoint* link_faults() override { return session_.link_faults(); }
@@ -31,6 +31,7 @@ class InprocRunSession final : public RunSession {
 
  private:
   InprocSession session_;
+  transport::LinkSpec link_spec_ = transport::InprocLink{};
 };
 
 // The plant's ground truth in the form sessions hand out.

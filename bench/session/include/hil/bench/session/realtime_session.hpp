@@ -23,7 +23,7 @@ namespace hil::bench::session {
 struct RealtimeSessionConfig {
   stack::RobotConfig robot;
   PlatformOptions platform;
-  std::string link_spec;  // for traces, e.g. "pty" or "can:vcan0"
+  transport::LinkSpec link_spec;  // what the run was asked for, for traces and messages
   // hilemu answers Hello within a few milliseconds once it runs; two seconds cover a loaded
   // machine and a User-Mode Linux guest, where a pass of its loop can take tens of ms.
   std::uint64_t connect_timeout_us = 2'000'000;
@@ -50,7 +50,7 @@ class RealtimeSession final : public RunSession {
   [[nodiscard]] const ProtocolPlatform& platform() override { return *platform_; }
   [[nodiscard]] const WireLog& wire_log() const override { return tap_->wire_log(); }
   [[nodiscard]] transport::Medium medium() const override { return tap_->medium(); }
-  [[nodiscard]] const std::string& link_spec() const override { return link_spec_; }
+  [[nodiscard]] const transport::LinkSpec& link_spec() const override { return link_spec_; }
   [[nodiscard]] std::optional<hilemu_client::TruthSample> truth() const override;
   [[nodiscard]] std::unique_ptr<faults::FaultApplier> fault_applier(double noise_scale) override;
   [[nodiscard]] faults::FaultyEndpoint* link_faults() override { return faulty_; }
@@ -74,7 +74,7 @@ class RealtimeSession final : public RunSession {
   std::unique_ptr<SteadyLinkClock> clock_;
   std::unique_ptr<ProtocolPlatform> platform_;
   std::unique_ptr<stack::Runner> runner_;
-  std::string link_spec_;
+  transport::LinkSpec link_spec_;
   std::uint64_t period_us_;
   std::uint64_t connect_timeout_us_;
   std::optional<std::uint64_t> last_tick_us_;

@@ -18,6 +18,7 @@
 #include "hil/stack/runner.hpp"
 #include "hil/stack/step.hpp"
 #include "hil/transport/endpoint.hpp"
+#include "hil/transport/link_spec.hpp"
 
 namespace hil::bench::session {
 
@@ -38,8 +39,8 @@ class RunSession {
   // Everything that crossed the link so far, per direction.
   [[nodiscard]] virtual const WireLog& wire_log() const = 0;
   [[nodiscard]] virtual transport::Medium medium() const = 0;
-  // The link spec as a user would give it, for traces ("inproc", "pty", "can:vcan0").
-  [[nodiscard]] virtual const std::string& link_spec() const = 0;
+  // The link the run was asked for (a spawned hilemu's `pty`, not the device it opened).
+  [[nodiscard]] virtual const transport::LinkSpec& link_spec() const = 0;
 
   // The newest ground truth, or nothing on a link that has none (a board or hilemu the bench
   // did not spawn).

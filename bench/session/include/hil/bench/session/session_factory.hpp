@@ -15,12 +15,13 @@
 
 #include "hil/bench/session/inproc_session.hpp"
 #include "hil/bench/session/realtime_session.hpp"
+#include "hil/transport/link_spec.hpp"
 #include "hil/transport/result.hpp"
 
 namespace hil::bench::session {
 
 struct SessionRequest {
-  std::string link_spec = "inproc";
+  transport::LinkSpec link = transport::InprocLink{};
   // The emulator and the robot: run in process, or given to a spawned hilemu (firmware.link is
   // then the link's medium, whatever it says).
   InprocSessionConfig emulator;
@@ -31,13 +32,13 @@ struct SessionRequest {
   std::filesystem::path hilemu;  // empty: hilemu_client::find_hilemu()
 };
 
-// hilemu's command line for a request, serving `link` ("pty" or "can:IFACE").
+// hilemu's command line for a request, serving `served` (a PtySpawnLink or a CanLink).
 [[nodiscard]] std::vector<std::string> hilemu_arguments(const SessionRequest& request,
-                                                        const std::string& link);
+                                                        const transport::LinkSpec& served);
 
-// The session, or what failed (a spec that does not parse or names `inproc`, a device that
-// would not open, hilemu that would not start) and what to do. Throws std::invalid_argument
-// (from the stack) when the robot cannot be driven.
+// The session, or what failed (the link is `inproc`, a device would not open, hilemu would not
+// start) and what to do. Throws std::invalid_argument (from the stack) when the robot cannot be
+// driven.
 [[nodiscard]] transport::Result<std::unique_ptr<RealtimeSession>> open_realtime_session(
     const SessionRequest& request);
 
