@@ -57,19 +57,20 @@ Bounds parse_count_bounds(Fields& fields) {
   return bounds;
 }
 
-std::vector<std::string> parse_flag_list(Fields& fields, const std::string& key) {
+std::vector<FirmwareFlag> parse_flag_list(Fields& fields, const std::string& key) {
   const YAML::Node list = fields.node(key);
-  std::vector<std::string> out;
+  std::vector<FirmwareFlag> out;
   if (!list.IsDefined() || list.IsNull()) return out;
   if (!list.IsSequence()) fields.fail(key, "must be a list of flag names, e.g. [link_watchdog_tripped]");
   for (const YAML::Node& item : list) {
     const std::string name = item.IsScalar() ? item.Scalar() : std::string();
-    if (!firmware_flag_bit(name)) {
+    const std::optional<FirmwareFlag> flag = firmware_flag(name);
+    if (!flag) {
       fields.fail_at(item.Mark(), fields.full(key) + ": '" + name +
                                       "' is not a firmware flag; use one of " +
                                       firmware_flag_names_text());
     }
-    out.push_back(name);
+    out.push_back(*flag);
   }
   return out;
 }
@@ -205,7 +206,7 @@ Expectations parse_expectations(Fields& root) {
     constexpr const char* kDocumented = "expect.link.<counter>";
     if (link.has(field.name)) {
       Fields bounds = link.child_as(field.name, kDocumented);
-      out.link.push_back({field.name, parse_count_bounds(bounds)});
+      out.link.push_back({field, parse_count_bounds(bounds)});
     } else {
       link.accept_as(field.name, kDocumented);
     }

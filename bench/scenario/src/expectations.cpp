@@ -155,22 +155,20 @@ void check_run(const Scenario& scenario, const RunObservation& run, std::vector<
     out.push_back(*problem);
   }
   for (const LinkStatisticBound& bound : expect.link) {
-    for (const trace::LinkStatisticField& field : trace::link_statistic_fields()) {
-      if (bound.counter != field.name) continue;
-      if (auto problem = check_bounds(bound.bounds, static_cast<double>(run.link.*field.member),
-                                      "link counter " + bound.counter, "")) {
-        out.push_back(*problem);
-      }
+    if (auto problem = check_bounds(bound.bounds, static_cast<double>(run.link.*bound.counter.member),
+                                    "link counter " + std::string(bound.counter.name), "")) {
+      out.push_back(*problem);
     }
   }
-  for (const std::string& flag : expect.firmware_flags_set) {
-    if ((run.firmware_flags_seen & *firmware_flag_bit(flag)) == 0) {
-      out.push_back("the firmware never reported the " + flag + " flag");
+  for (const FirmwareFlag& flag : expect.firmware_flags_set) {
+    if ((run.firmware_flags_seen & flag.bit) == 0) {
+      out.push_back("the firmware never reported the " + std::string(flag.name) + " flag");
     }
   }
-  for (const std::string& flag : expect.firmware_flags_clear) {
-    if ((run.firmware_flags_seen & *firmware_flag_bit(flag)) != 0) {
-      out.push_back("the firmware reported the " + flag + " flag, expected it never to");
+  for (const FirmwareFlag& flag : expect.firmware_flags_clear) {
+    if ((run.firmware_flags_seen & flag.bit) != 0) {
+      out.push_back("the firmware reported the " + std::string(flag.name) +
+                    " flag, expected it never to");
     }
   }
   if (expect.rejection_contains) {

@@ -5,13 +5,8 @@
 namespace hil::bench::scenario::detail {
 namespace {
 
-struct FlagName {
-  const char* name;
-  std::uint8_t bit;
-};
-
 namespace flag = protocol::status_flag;
-constexpr FlagName kFlags[] = {
+constexpr FirmwareFlag kFlags[] = {
     {"link_watchdog_tripped", flag::kLinkWatchdogTripped},
     {"version_not_agreed", flag::kVersionNotAgreed},
     {"invalid_command", flag::kInvalidCommand},
@@ -22,22 +17,22 @@ constexpr FlagName kFlags[] = {
 
 }  // namespace
 
-std::optional<std::uint8_t> firmware_flag_bit(std::string_view name) {
-  for (const FlagName& entry : kFlags) {
-    if (name == entry.name) return entry.bit;
+std::optional<FirmwareFlag> firmware_flag(std::string_view name) {
+  for (const FirmwareFlag& entry : kFlags) {
+    if (name == entry.name) return entry;
   }
   return std::nullopt;
 }
 
 std::string firmware_flag_names_text() {
   std::string out;
-  for (const FlagName& entry : kFlags) out += (out.empty() ? "" : ", ") + std::string(entry.name);
+  for (const FirmwareFlag& entry : kFlags) out += (out.empty() ? "" : ", ") + std::string(entry.name);
   return out;
 }
 
 std::vector<std::string> firmware_flag_names(std::uint8_t flags) {
   std::vector<std::string> out;
-  for (const FlagName& entry : kFlags) {
+  for (const FirmwareFlag& entry : kFlags) {
     if ((flags & entry.bit) != 0) out.emplace_back(entry.name);
   }
   return out;

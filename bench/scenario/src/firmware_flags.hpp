@@ -6,9 +6,11 @@
 #include <string_view>
 #include <vector>
 
+#include "hil/bench/scenario/scenario.hpp"
+
 namespace hil::bench::scenario::detail {
 
-[[nodiscard]] std::optional<std::uint8_t> firmware_flag_bit(std::string_view name);
+[[nodiscard]] std::optional<FirmwareFlag> firmware_flag(std::string_view name);
 // "link_watchdog_tripped, version_not_agreed, ..." for messages.
 [[nodiscard]] std::string firmware_flag_names_text();
 // The names of the bits set in `flags`, in bit order.

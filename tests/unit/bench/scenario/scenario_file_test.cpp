@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "hil/bench/scenario/scenario_file.hpp"
+#include "hil/protocol/messages.hpp"
 #include "scenario_text.hpp"
 
 namespace hil::bench::scenario {
@@ -162,6 +163,20 @@ TEST(ScenarioFile, WiringOverrideIsChecked) {
               HasSubstr("wheel front_left is driven by two ports"));
   EXPECT_THAT(load_error(replaced(kValidMecanum, "{port: 2, wheel: back_left}", "{port: 2, wheel: left}")),
               HasSubstr("'left' is not a wheel of this plant"));
+}
+
+TEST(ScenarioFile, FlagAndCounterNamesAreResolvedWhenTheFileLoads) {
+  const Scenario s = test::parse(std::string(kValidMecanum) +
+                                 "expect:\n  firmware_flags: {set: [speed_mode_active], clear: "
+                                 "[link_watchdog_tripped]}\n  link: {crc_errors: {max: 3}}\n")
+                         .scenario;
+  ASSERT_EQ(s.expect.firmware_flags_set.size(), 1U);
+  EXPECT_EQ(s.expect.firmware_flags_set[0].bit, protocol::status_flag::kSpeedModeActive);
+  ASSERT_EQ(s.expect.firmware_flags_clear.size(), 1U);
+  EXPECT_EQ(s.expect.firmware_flags_clear[0].bit, protocol::status_flag::kLinkWatchdogTripped);
+  ASSERT_EQ(s.expect.link.size(), 1U);
+  EXPECT_EQ(s.expect.link[0].counter.member, &trace::LinkStatistics::crc_errors);
+  EXPECT_EQ(s.expect.link[0].bounds.max, 3.0);
 }
 
 TEST(ScenarioFile, TheLinkIsParsedWhenTheFileLoads) {

@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hil/bench/faults/timeline.hpp"
 #include "hil/bench/trace/sample_columns.hpp"
+#include "hil/bench/trace/trace.hpp"
 #include "hil/emulator/firmware/firmware_config.hpp"
 #include "hil/emulator/plant.hpp"
 #include "hil/stack/robot_config.hpp"
@@ -65,8 +67,14 @@ struct OdometryErrorBound {
 };
 
 struct LinkStatisticBound {
-  std::string counter;  // a trace::LinkStatistics field name
+  trace::LinkStatisticField counter;  // its name and where a run's statistics hold it
   Bounds bounds;
+};
+
+// A FirmwareStatus flag by the name scenario files and traces give it.
+struct FirmwareFlag {
+  std::string_view name;  // e.g. link_watchdog_tripped
+  std::uint8_t bit = 0;   // in FirmwareStatus.flags
 };
 
 // One `compare.bands` entry: every samples.csv column of `field` (one per wheel or port for the
@@ -90,8 +98,8 @@ struct Expectations {
   std::optional<OdometryErrorBound> odometry_error;
   Bounds duration_s;  // of the whole mission, simulated
   std::vector<LinkStatisticBound> link;
-  std::vector<std::string> firmware_flags_set;    // FirmwareStatus flag names, seen at least once
-  std::vector<std::string> firmware_flags_clear;  // never seen
+  std::vector<FirmwareFlag> firmware_flags_set;    // seen at least once
+  std::vector<FirmwareFlag> firmware_flags_clear;  // never seen
   std::optional<std::string> rejection_contains;
   std::optional<RecordingComparison> compare;
 };
