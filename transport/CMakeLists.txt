@@ -1,5 +1,5 @@
 # The transports: byte-stream and CAN-frame endpoints (serial, pty, SocketCAN, in-process) and the
-# candump log format. Links hil::protocol for its CanFrame only.
+# capture formats (candump logs, pcapng). Links hil::protocol for its CanFrame and capture constants.
 find_package(Boost REQUIRED)
 
 add_library(hil_transport
@@ -13,6 +13,7 @@ add_library(hil_transport
   src/link_spec.cpp
   src/lock_holder.cpp
   src/open_link.cpp
+  src/pcapng_writer.cpp
   src/pty_pair.cpp
   src/raw_tty.cpp
   src/tty_endpoint.cpp
