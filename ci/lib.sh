@@ -13,7 +13,7 @@ HIL_PACKAGES=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm openocd
   clang-14 libclang-rt-14-dev
   user-mode-linux kmod iproute2 can-utils python3-can socat procps util-linux
-  chromium libxml2-utils zlib1g-dev python3
+  chromium libxml2-utils zlib1g-dev python3 tshark
 )
 
 hil_log() { printf '[%s] %s\n' "$(date +%H:%M:%S)" "$*"; }

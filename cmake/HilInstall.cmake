@@ -1,7 +1,7 @@
 # Install rules and the exported package: another project does
 #   find_package(hilbench REQUIRED)
 #   target_link_libraries(app PRIVATE hil::protocol hil::stack)
-# and gets the hilbench and hilemu executables from the same prefix.
+# and gets the hilbench and hilemu executables and the Wireshark dissector from the same prefix.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -14,6 +14,8 @@ install(TARGETS hil_protocol hil_stack EXPORT hilbenchTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY protocol/include/hil stack/include/hil DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS hilbench hilemu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The Wireshark dissector generated from the message table (docs/wireshark.md).
+install(FILES protocol/wireshark/hilbench.lua DESTINATION ${CMAKE_INSTALL_DATADIR}/hilbench/wireshark)
 
 set(HIL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hilbench)
 install(EXPORT hilbenchTargets NAMESPACE hil:: DESTINATION ${HIL_CMAKE_DIR})

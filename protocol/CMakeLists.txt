@@ -43,7 +43,8 @@ if(HIL_BUILD_HOST)
   add_library(hil_protocol_text STATIC
     text/src/text_format.cpp
     text/src/golden.cpp
-    text/src/spec_tables.cpp)
+    text/src/spec_tables.cpp
+    text/src/wireshark_dissector.cpp)
   add_library(hil::protocol_text ALIAS hil_protocol_text)
   target_include_directories(hil_protocol_text PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/text/include> $<INSTALL_INTERFACE:include>)
@@ -51,7 +52,8 @@ if(HIL_BUILD_HOST)
   set_target_properties(hil_protocol_text PROPERTIES EXPORT_NAME protocol_text)
   hil_target_options(hil_protocol_text)
 
-  # Writes the SPEC.md message tables and the golden vectors from the message table.
+  # Writes the SPEC.md message tables, the golden vectors and the Wireshark dissector from the
+  # message table.
   add_executable(hil_protocol_gen tools/generator.cpp)
   target_link_libraries(hil_protocol_gen PRIVATE hil_protocol_text)
   hil_target_options(hil_protocol_gen)

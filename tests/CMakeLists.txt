@@ -32,6 +32,7 @@ function(hil_add_gtest name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(unit/protocol)
 add_subdirectory(unit/stack)
 add_subdirectory(unit/emulator)

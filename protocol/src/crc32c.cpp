@@ -6,7 +6,6 @@
 namespace hil::protocol {
 namespace {
 
-constexpr std::uint32_t kReflectedPoly = 0x82F63B78U;
 constexpr std::size_t kSlices = 4;
 using Tables = std::array<std::array<std::uint32_t, 256>, kSlices>;
 
@@ -19,7 +18,7 @@ constexpr Tables make_tables() {
   for (std::uint32_t byte = 0; byte < 256U; ++byte) {
     std::uint32_t crc = byte;
     for (int bit = 0; bit < 8; ++bit) {
-      crc = (crc & 1U) != 0U ? (crc >> 1U) ^ kReflectedPoly : crc >> 1U;
+      crc = (crc & 1U) != 0U ? (crc >> 1U) ^ kCrc32cReflectedPoly : crc >> 1U;
     }
     tables[0][byte] = crc;
   }

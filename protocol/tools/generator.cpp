@@ -1,5 +1,6 @@
-// hil_protocol_gen: writes the generated parts of protocol/SPEC.md and the golden vectors in
-// fixtures/protocol/ from the message table. --check compares instead of writing (exit 1 on any
+// hil_protocol_gen: writes the generated parts of protocol/SPEC.md, the golden vectors in
+// fixtures/protocol/ and the Wireshark dissector protocol/wireshark/hilbench.lua from the
+// message table. --check compares instead of writing (exit 1 on any
 // difference), which is what CI and the conformance tests rely on.
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <string_view>
 
 #include "hil/protocol/golden.hpp"
+#include "hil/protocol/wireshark_dissector.hpp"
 
 namespace {
 
@@ -28,6 +30,8 @@ bool read_file(const fs::path& path, std::string& content) {
 }
 
 bool write_file(const fs::path& path, const std::string& content) {
+  std::error_code ignored;  // a directory that cannot be made shows as the open failing below
+  fs::create_directories(path.parent_path(), ignored);
   std::ofstream out(path, std::ios::binary);
   out << content;
   return static_cast<bool>(out);
@@ -48,6 +52,7 @@ bool expected_files(const fs::path& root, std::map<fs::path, std::string>& files
     return false;
   }
   files[spec_path] = spliced.value();
+  files[root / text::kDissectorPath] = text::render_wireshark_dissector();
   for (const auto& message : hil::protocol::messages()) {
     files[root / text::kVectorDir / text::vector_file_name(message)] = text::render_vector_file(message);
   }
@@ -76,7 +81,7 @@ int main(int argc, char** argv) {
     } else if (arg == "--root" && i + 1 < argc) {
       root = argv[++i];
     } else if (arg == "--help" || arg == "-h") {
-      usage("generates protocol/SPEC.md tables and fixtures/protocol/*.vec");
+      usage("generates protocol/SPEC.md tables, fixtures/protocol/*.vec and protocol/wireshark/hilbench.lua");
       return 0;
     } else {
       return usage(("unknown argument '" + std::string(arg) + "'").c_str());

@@ -1,6 +1,7 @@
 // The checked-in golden vectors are the wire contract: every one must hold in both directions
 // (logical -> serial bytes and CAN frame, and back), every message must have one, and the
-// vectors and SPEC tables must be exactly what the message table generates today.
+// vectors, SPEC tables and Wireshark dissector must be exactly what the message table generates
+// today.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "hil/protocol/crc32c.hpp"
 #include "hil/protocol/golden.hpp"
+#include "hil/protocol/wireshark_dissector.hpp"
 
 namespace hil::protocol::text {
 namespace {
@@ -75,6 +77,12 @@ TEST(Generated, SpecTablesMatchTheMessageTable) {
   ASSERT_TRUE(expected.ok()) << expected.error();
   EXPECT_TRUE(expected.value() == spec)
       << kSpecPath << " tables are out of date with message_table.def; regenerate with: " << kRegenerateCommand;
+}
+
+TEST(Generated, WiresharkDissectorMatchesTheMessageTable) {
+  const std::string path = kRoot + "/" + std::string(kDissectorPath);
+  EXPECT_TRUE(read(path) == render_wireshark_dissector())
+      << path << " is out of date with message_table.def; regenerate with: " << kRegenerateCommand;
 }
 
 TEST(Generated, SpecStatesTheCrcCheckValueTheImplementationComputes) {

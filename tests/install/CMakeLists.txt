@@ -1,9 +1,10 @@
 # Installs this build into a scratch prefix and builds a tiny outside project against it with
-# find_package(hilbench): proves the exported package is complete (headers, libraries, Eigen),
-# and that bin/hilbench and bin/hilemu run.
+# find_package(hilbench): proves the exported package is complete (headers, libraries, Eigen, the
+# Wireshark dissector), and that bin/hilbench and bin/hilemu run.
 add_test(NAME install.consumer_builds_against_installed_tree
   COMMAND ${CMAKE_COMMAND}
     -DHIL_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DHIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.cmake)

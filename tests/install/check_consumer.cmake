@@ -1,5 +1,5 @@
-# cmake -P script: install, configure the consumer, build it, run it, then run the installed
-# executables. Any failing step fails.
+# cmake -P script: install, check the installed Wireshark dissector, configure the consumer, build
+# it, run it, then run the installed executables. Any failing step fails.
 function(run_step what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -11,6 +11,15 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run_step("install" ${CMAKE_COMMAND} --install ${HIL_BINARY_DIR} --prefix ${prefix})
+set(dissector ${prefix}/share/hilbench/wireshark/hilbench.lua)
+file(READ ${HIL_SOURCE_DIR}/protocol/wireshark/hilbench.lua checked_in)
+if(NOT EXISTS ${dissector})
+  message(FATAL_ERROR "cmake --install did not install the Wireshark dissector at ${dissector}")
+endif()
+file(READ ${dissector} installed)
+if(NOT installed STREQUAL checked_in)
+  message(FATAL_ERROR "${dissector} differs from protocol/wireshark/hilbench.lua")
+endif()
 run_step("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build
   -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run_step("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)

@@ -48,16 +48,7 @@ std::string header(const MessageDescriptor& message) {
 
 }  // namespace
 
-std::string vector_file_name(const MessageDescriptor& message) {
-  std::string name;
-  for (const char c : message.name) {
-    if (std::isupper(static_cast<unsigned char>(c)) != 0 && !name.empty()) {
-      name += '_';
-    }
-    name += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return name + ".vec";
-}
+std::string vector_file_name(const MessageDescriptor& message) { return snake_case(message.name) + ".vec"; }
 
 std::vector<GoldenVector> generate_vectors(const MessageDescriptor& message) {
   std::vector<GoldenVector> vectors;

@@ -1,3 +1,4 @@
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -10,17 +11,6 @@
 
 namespace hil::protocol::text {
 namespace {
-
-// Decimals that print every multiple of the scale exactly (0.0625 -> 4, 0.01 -> 2).
-int decimals_of(double scale) {
-  for (int decimals = 0; decimals < 9; ++decimals) {
-    const double shifted = scale * std::pow(10.0, decimals);
-    if (std::fabs(shifted - std::round(shifted)) < 1e-9) {
-      return decimals;
-    }
-  }
-  return 9;
-}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r' || s.front() == '\n')) {
@@ -75,18 +65,6 @@ std::string field_list(const MessageDescriptor& message) {
   return list;
 }
 
-std::string enum_name(const FieldDescriptor& field, double value) {
-  const auto raw = static_cast<int>(value);
-  if (field.c_type == "MotorMode") {
-    static constexpr const char* kModes[] = {"Off", "Brake", "Pwm", "Velocity", "Position"};
-    return raw >= 0 && raw < 5 ? kModes[raw] : "?";
-  }
-  if (field.c_type == "Error") {
-    return to_string(static_cast<Error>(raw));
-  }
-  return {};
-}
-
 Result<LogicalMessage> decode_record(std::uint8_t id, std::span<const std::uint8_t> payload) {
   const MessageDescriptor* message = find_message(id);
   if (message == nullptr) {
@@ -121,11 +99,47 @@ Result<std::vector<std::uint8_t>> encode_payload_of(const LogicalMessage& messag
 
 }  // namespace
 
+int field_decimals(const FieldDescriptor& field) {
+  if (field.kind != LogicalKind::Real) {
+    return 0;
+  }
+  for (int decimals = 0; decimals < 9; ++decimals) {
+    const double shifted = field.scale * std::pow(10.0, decimals);
+    if (std::fabs(shifted - std::round(shifted)) < 1e-9) {
+      return decimals;
+    }
+  }
+  return 9;
+}
+
+std::string enum_name(const FieldDescriptor& field, double value) {
+  const auto raw = static_cast<int>(value);
+  if (field.c_type == "MotorMode") {
+    static constexpr const char* kModes[] = {"Off", "Brake", "Pwm", "Velocity", "Position"};
+    return raw >= 0 && raw < 5 ? kModes[raw] : "?";
+  }
+  if (field.c_type == "Error") {
+    return to_string(static_cast<Error>(raw));
+  }
+  return {};
+}
+
+std::string snake_case(std::string_view camel_case) {
+  std::string name;
+  for (const char c : camel_case) {
+    if (std::isupper(static_cast<unsigned char>(c)) != 0 && !name.empty()) {
+      name += '_';
+    }
+    name += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return name;
+}
+
 std::string format_value(const FieldDescriptor& field, double value) {
   if (field.kind != LogicalKind::Real) {
     return std::to_string(static_cast<long long>(value));
   }
-  const int decimals = decimals_of(field.scale);
+  const int decimals = field_decimals(field);
   const double quantised = std::round(value / field.scale) * field.scale;
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, quantised == 0.0 ? 0.0 : quantised);

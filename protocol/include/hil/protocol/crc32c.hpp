@@ -9,6 +9,7 @@
 
 namespace hil::protocol {
 
+inline constexpr std::uint32_t kCrc32cReflectedPoly = 0x82F63B78U;
 inline constexpr std::uint32_t kCrc32cInit = 0xFFFFFFFFU;
 inline constexpr std::uint32_t kCrc32cXorOut = 0xFFFFFFFFU;
 

@@ -50,6 +50,13 @@ std::string format_logical(const LogicalMessage& message);
 // Multi-line human form with units and meanings, for `hilbench frame decode`.
 std::string describe_logical(const LogicalMessage& message);
 std::string format_value(const FieldDescriptor& field, double value);
+// Decimals that print every multiple of a Real field's scale exactly (0.0625 -> 4, 0.01 -> 2);
+// 0 for the other kinds.
+int field_decimals(const FieldDescriptor& field);
+// Name of an Enumeration field's value ("Pwm", "BadCrc"); empty for other kinds, "?" if unnamed.
+std::string enum_name(const FieldDescriptor& field, double value);
+// "MotorPwm" -> "motor_pwm", "BadCrc" -> "bad_crc".
+std::string snake_case(std::string_view camel_case);
 
 std::string to_hex(std::span<const std::uint8_t> bytes);
 // Hex digits, optionally separated by spaces, colons or dashes.

@@ -1,0 +1,50 @@
+#pragma once
+// Debian's tshark running the checked-in dissector (protocol/wireshark/hilbench.lua), and the
+// field-by-field comparison of what it decodes with what the bench's own decoder (the one
+// `hilbench frame decode` prints) makes of the same packet.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hil/protocol/text.hpp"
+
+namespace hil::test {
+
+// Empty when tshark runs the dissector; otherwise what is wrong and how to mend it.
+std::string tshark_problem();
+
+// `tshark -T fields` over a capture with the dissector loaded: one row per packet, one column per
+// field, a field's occurrences in a packet joined by ','. options go before the fields (-Y ...).
+struct TsharkRows {
+  std::vector<std::vector<std::string>> rows;
+  std::string problem;  // empty when tshark ran and every row has one column per field
+};
+TsharkRows tshark_fields(const std::string& capture, const std::vector<std::string>& fields,
+                         const std::string& options = "");
+
+// What the bench's decoder makes of one packet: a serial frame or a CAN frame.
+struct BenchPacket {
+  std::string origin;  // where the packet comes from, for the messages of a difference
+  std::optional<unsigned> sequence;
+  std::optional<unsigned> node;
+  std::optional<unsigned> counter;
+  std::vector<protocol::text::LogicalMessage> messages;
+};
+
+struct FieldComparison {
+  int compared = 0;
+  int equal = 0;
+  std::vector<std::string> differences;
+  std::string summary() const;  // "fields compared: N of M equal"
+};
+
+// The fields compare_packet reads, in the order tshark_fields must be given them: the link
+// header, the expert infos and Info column, then every field of every message.
+std::vector<std::string> comparison_fields();
+
+// Compares a decoded packet (a row of tshark_fields over comparison_fields()) with the bench's:
+// direction, sequence or node and counter, message ids, every field at its resolution, no
+// expert info, and the Info column holding the bench's logical text of every message.
+void compare_packet(const std::vector<std::string>& row, const BenchPacket& bench, FieldComparison& comparison);
+
+}  // namespace hil::test
