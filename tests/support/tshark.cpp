@@ -57,7 +57,17 @@ void check(FieldComparison& comparison, const BenchPacket& bench, const std::str
 
 }  // namespace
 
+std::string tshark_missing() {
+  if (run_command("command -v tshark").exit_code != 0) {
+    return std::string("tshark is not on PATH: ") + kInstallHint;
+  }
+  return {};
+}
+
 std::string tshark_problem() {
+  if (std::string missing = tshark_missing(); !missing.empty()) {
+    return missing;
+  }
   const CommandRun protocols = run_command("tshark -G protocols -X lua_script:" + shell_quoted(kDissector));
   if (protocols.exit_code == 0 && protocols.output.find("\thilbench\n") != std::string::npos) {
     return {};
@@ -72,10 +82,14 @@ std::string tshark_problem() {
   return "tshark did not load " + kDissector + " (" + protocols.errors + ")";
 }
 
-TsharkRows tshark_fields(const std::string& capture, const std::vector<std::string>& fields,
-                         const std::string& options) {
-  std::string command = "tshark -n -X lua_script:" + shell_quoted(kDissector) + " -r " + shell_quoted(capture) +
-                        " " + options + " -T fields -E occurrence=a -E aggregator=, -E quote=n";
+namespace {
+
+TsharkRows run_fields(const std::string& input, const std::vector<std::string>& fields, Dissector dissector) {
+  std::string command = "tshark -n";
+  if (dissector == Dissector::kLoaded) {
+    command += " -X lua_script:" + shell_quoted(kDissector);
+  }
+  command += " " + input + " -T fields -E occurrence=a -E aggregator=, -E quote=n";
   for (const std::string& field : fields) {
     command += " -e " + field;
   }
@@ -97,6 +111,20 @@ TsharkRows tshark_fields(const std::string& capture, const std::vector<std::stri
     }
   }
   return result;
+}
+
+}  // namespace
+
+TsharkRows tshark_fields(const std::string& capture, const std::vector<std::string>& fields,
+                         const std::string& options, Dissector dissector) {
+  return run_fields("-r " + shell_quoted(capture) + " " + options, fields, dissector);
+}
+
+TsharkRows tshark_live_fields(const std::string& interface, int packets, const std::string& capture,
+                              const std::vector<std::string>& fields) {
+  return run_fields("-i " + shell_quoted(interface) + " -c " + std::to_string(packets) + " -a duration:60 -w " +
+                        shell_quoted(capture) + " -P",
+                    fields, Dissector::kLoaded);
 }
 
 std::string FieldComparison::summary() const {

@@ -12,15 +12,24 @@ namespace hil::test {
 
 // Empty when tshark runs the dissector; otherwise what is wrong and how to mend it.
 std::string tshark_problem();
+// Only whether tshark is on PATH (instant, where tshark_problem() takes a tshark start-up: half a
+// minute inside User-Mode Linux); a dissector that fails to load then shows as a failed decode.
+std::string tshark_missing();
 
-// `tshark -T fields` over a capture with the dissector loaded: one row per packet, one column per
-// field, a field's occurrences in a packet joined by ','. options go before the fields (-Y ...).
+// `tshark -T fields` over a capture: one row per packet, one column per field, a field's
+// occurrences in a packet joined by ','. options go before the fields (-Y ...). Without the
+// dissector, tshark shows what it knows by itself (can.id, data.data of a CAN frame).
+enum class Dissector : bool { kLoaded, kNotLoaded };
 struct TsharkRows {
   std::vector<std::vector<std::string>> rows;
   std::string problem;  // empty when tshark ran and every row has one column per field
 };
 TsharkRows tshark_fields(const std::string& capture, const std::vector<std::string>& fields,
-                         const std::string& options = "");
+                         const std::string& options = "", Dissector dissector = Dissector::kLoaded);
+// The same, live: captures `packets` packets on a network interface (at most a minute), writes
+// them to `capture` and decodes them with the dissector as they come.
+TsharkRows tshark_live_fields(const std::string& interface, int packets, const std::string& capture,
+                              const std::vector<std::string>& fields);
 
 // What the bench's decoder makes of one packet: a serial frame or a CAN frame.
 struct BenchPacket {

@@ -4,12 +4,13 @@ hil_add_gtest(hil_hilemu_integration_tests LABELS integration
   LIBS hil::protocol
   RUNS hilemu)
 
-# hilemu over SocketCAN: needs vcan0 up, so only the `vcan` label (run through ci/vcan-uml);
+# hilemu over SocketCAN, and a live tshark capture of it decoded with the generated dissector:
+# needs vcan0 up, so only the `vcan` label (run through ci/vcan-uml);
 # without CAN these tests fail saying so, they are never skipped. Like every vcan test they run
 # alone (hil_add_gtest).
 hil_add_gtest(hil_hilemu_vcan_tests LABELS vcan
-  SOURCES hilemu_vcan_test.cpp
-  LIBS hil::protocol hil::transport
+  SOURCES hilemu_vcan_test.cpp hilemu_tshark_vcan_test.cpp
+  LIBS hil::protocol hil::transport hil_test_support
   RUNS hilemu)
 
 # The STM32 image in qemu-system-arm with hilemu serving its plant (label qemu, its own ci/test
