@@ -11,6 +11,7 @@ add_executable(hilemu
   src/plant_overrides.cpp
   src/pty_symlink.cpp
   src/served_link.cpp
+  src/wire_capture.cpp
 )
 target_link_libraries(hilemu PRIVATE hil::emulator hil::transport CLI11::CLI11
   nlohmann_json::nlohmann_json)

@@ -1,10 +1,13 @@
 #include "tshark.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <span>
 #include <map>
 #include <sstream>
 
 #include "command_run.hpp"
+#include "hil/protocol/serial.hpp"
 #include "hil/protocol/wireshark_dissector.hpp"
 
 namespace hil::test {
@@ -125,6 +128,75 @@ TsharkRows tshark_live_fields(const std::string& interface, int packets, const s
   return run_fields("-i " + shell_quoted(interface) + " -c " + std::to_string(packets) + " -a duration:60 -w " +
                         shell_quoted(capture) + " -P",
                     fields, Dissector::kLoaded);
+}
+
+namespace {
+
+// One packet's bytes (can.id, can.len and data.data as tshark prints them) through the bench's
+// decoder; empty when it decodes.
+std::string decode_packet(const std::vector<std::string>& raw, BenchPacket& packet) {
+  const auto data = text::parse_hex(raw[2]);
+  if (!data.ok()) {
+    return "packet bytes '" + raw[2] + "': " + data.error();
+  }
+  const std::vector<std::uint8_t>& bytes = data.value();
+  if (raw[0].empty()) {
+    // Serial: the pseudo-header, idle delimiters, then one frame.
+    auto frame = std::span<const std::uint8_t>(bytes);
+    frame = frame.empty() ? frame : frame.subspan(1);
+    while (!frame.empty() && frame.front() == protocol::kFrameDelimiter) {
+      frame = frame.subspan(1);
+    }
+    if (frame.empty()) {
+      return {};  // idle delimiters only
+    }
+    const auto decoded = text::decode_serial(frame);
+    if (!decoded.ok()) {
+      return decoded.error();
+    }
+    packet.sequence = decoded.value().sequence;
+    packet.messages = decoded.value().messages;
+    return {};
+  }
+  protocol::CanFrame frame;
+  frame.id = static_cast<std::uint16_t>(std::strtoul(raw[0].c_str(), nullptr, 0));
+  frame.len = static_cast<std::uint8_t>(bytes.size());
+  if (bytes.size() > protocol::kCanMaxDataBytes || std::to_string(bytes.size()) != raw[1]) {
+    return "CAN length " + raw[1] + " with " + std::to_string(bytes.size()) + " data bytes";
+  }
+  std::copy(bytes.begin(), bytes.end(), frame.data);
+  const auto decoded = text::decode_can_frame(frame);
+  if (!decoded.ok()) {
+    return decoded.error();
+  }
+  packet.node = decoded.value().node;
+  packet.counter = decoded.value().counter;
+  packet.messages = {decoded.value().message};
+  return {};
+}
+
+}  // namespace
+
+BenchCapture bench_decode(const std::string& capture) {
+  BenchCapture result;
+  const TsharkRows raw = tshark_fields(capture, {"can.id", "can.len", "data.data"}, "", Dissector::kNotLoaded);
+  if (!raw.problem.empty()) {
+    result.problem = raw.problem;
+    return result;
+  }
+  for (const std::vector<std::string>& row : raw.rows) {
+    BenchPacket packet{"packet " + std::to_string(result.packets.size() + 1), {}, {}, {}, {}};
+    if (const std::string why = decode_packet(row, packet); !why.empty()) {
+      result.problem = packet.origin + " of " + capture + ": the bench's decoder rejects it: " + why;
+      return result;
+    }
+    if (!packet.messages.empty()) {
+      const bool to_firmware = packet.messages.front().message->direction == protocol::Direction::HostToFirmware;
+      ++(to_firmware ? result.host_to_firmware : result.firmware_to_host);
+    }
+    result.packets.push_back(std::move(packet));
+  }
+  return result;
 }
 
 std::string FieldComparison::summary() const {

@@ -40,6 +40,17 @@ struct BenchPacket {
   std::vector<protocol::text::LogicalMessage> messages;
 };
 
+// What the bench's decoder makes of every packet of a capture, from each packet's bytes as
+// tshark reads them without the dissector: a serial packet is the direction pseudo-header and a
+// frame, a CAN packet an identifier and data. problem names the first packet the bench rejects.
+struct BenchCapture {
+  std::vector<BenchPacket> packets;
+  std::size_t host_to_firmware = 0;  // packets of each direction
+  std::size_t firmware_to_host = 0;
+  std::string problem;
+};
+BenchCapture bench_decode(const std::string& capture);
+
 struct FieldComparison {
   int compared = 0;
   int equal = 0;

@@ -33,7 +33,9 @@ transport::Status LinkPump::receive_bytes(Emulator& emulator) {
     auto got = endpoint_.read_bytes(buffer);
     if (!got) return got.error();
     if (*got == 0) return transport::Done{};
-    emulator.host_write_serial(std::span<const std::uint8_t>(buffer.data(), *got));
+    const std::span<const std::uint8_t> received(buffer.data(), *got);
+    if (capture_ != nullptr) capture_->serial(hil::protocol::Direction::HostToFirmware, received);
+    emulator.host_write_serial(received);
   }
 }
 
@@ -42,6 +44,7 @@ transport::Status LinkPump::receive_frames(Emulator& emulator) {
     auto frame = endpoint_.read_frame();
     if (!frame) return frame.error();
     if (!frame->has_value()) return transport::Done{};
+    if (capture_ != nullptr) capture_->can(hil::protocol::Direction::HostToFirmware, **frame);
     emulator.host_send_can(**frame);
   }
 }
@@ -59,6 +62,9 @@ transport::Status LinkPump::transmit_bytes(Emulator& emulator) {
   if (unsent_.empty()) return transport::Done{};
   const transport::Result<std::size_t> taken = endpoint_.write_some(unsent_);
   if (!taken) return taken.error();
+  if (capture_ != nullptr) {
+    capture_->serial(hil::protocol::Direction::FirmwareToHost, std::span<const std::uint8_t>(unsent_).first(*taken));
+  }
   unsent_.erase(unsent_.begin(), unsent_.begin() + static_cast<std::ptrdiff_t>(*taken));
   return transport::Done{};
 }
@@ -66,8 +72,10 @@ transport::Status LinkPump::transmit_bytes(Emulator& emulator) {
 transport::Status LinkPump::transmit_frames(Emulator& emulator) {
   hil::protocol::CanFrame frame;
   while (emulator.host_receive_can(frame)) {
-    if (auto written = count_drop(endpoint_.write_frame(frame, kNoWait)); !written) {
-      return written;
+    const transport::Status written = endpoint_.write_frame(frame, kNoWait);
+    if (written && capture_ != nullptr) capture_->can(hil::protocol::Direction::FirmwareToHost, frame);
+    if (auto counted = count_drop(written); !counted) {
+      return counted;
     }
   }
   return transport::Done{};

@@ -14,12 +14,16 @@
 #include "hil/emulator/firmware/firmware_config.hpp"
 #include "hil/transport/endpoint.hpp"
 #include "hil/transport/result.hpp"
+#include "wire_capture.hpp"
 
 namespace hil::emulator::app {
 
 class LinkPump {
  public:
-  explicit LinkPump(transport::Endpoint& endpoint) : endpoint_(endpoint) {}
+  // With a capture, every byte and frame that crosses the endpoint goes into it as well; output
+  // dropped for want of room never reached the wire, so it is not captured.
+  explicit LinkPump(transport::Endpoint& endpoint, WireCapture* capture = nullptr)
+      : endpoint_(endpoint), capture_(capture) {}
 
   // The firmware's link adapter for this endpoint's medium.
   [[nodiscard]] firmware::LinkKind link_kind() const;
@@ -40,6 +44,7 @@ class LinkPump {
   transport::Status count_drop(const transport::Status& written);
 
   transport::Endpoint& endpoint_;
+  WireCapture* capture_;
   std::vector<std::uint8_t> outgoing_;
   std::vector<std::uint8_t> unsent_;  // the tail of a partial write, sent before anything new
   std::uint64_t dropped_ = 0;

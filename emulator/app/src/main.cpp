@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -22,14 +23,15 @@
 #include "plant_overrides.hpp"
 #include "pty_symlink.hpp"
 #include "served_link.hpp"
+#include "wire_capture.hpp"
 
 namespace {
 
 namespace app = hil::emulator::app;
 namespace transport = hil::transport;
 
-// Exit codes: 0 clean shutdown, 1 the link failed while serving (device unplugged), 2 bad
-// arguments, plant file or device.
+// Exit codes: 0 clean shutdown, 1 the link failed while serving (device unplugged) or the
+// capture could not be written, 2 bad arguments, plant file, device or capture file.
 constexpr int kExitLinkFailed = 1;
 constexpr int kExitUsage = 2;
 // Upper bound of one wait, so a signal is noticed within it even when idle (the transport's
@@ -75,6 +77,7 @@ struct Options {
   std::string control = "none";
   std::uint32_t truth_period_ms = 10;
   std::string pil_channel;
+  std::string pcap;
 };
 
 // What the real-time loop reports for hilemu's closing line.
@@ -180,7 +183,16 @@ int serve(const Options& options, const transport::LinkSpec& spec) {
     }
     symlink.emplace(std::move(created).value());
   }
-  app::LinkPump pump(*link->endpoint);
+  std::unique_ptr<app::WireCapture> capture;
+  if (!options.pcap.empty()) {
+    auto opened = app::WireCapture::open(options.pcap);
+    if (!opened) {
+      std::cerr << "hilemu: " << opened.error().message << '\n';
+      return kExitUsage;
+    }
+    capture = std::move(opened).value();
+  }
+  app::LinkPump pump(*link->endpoint, capture.get());
   hil::emulator::firmware::FirmwareConfig firmware = firmware_config(options);
   firmware.link = pump.link_kind();
   hil::emulator::Emulator emulator(plant, firmware, options.seed);
@@ -202,6 +214,10 @@ int serve(const Options& options, const transport::LinkSpec& spec) {
     std::cerr << "hilemu: control channel: " << control->dropped_records()
               << " truth records the controller had no room for, "
               << control->rejected_records() << " records refused\n";
+  }
+  if (capture && !capture->finish()) {
+    std::cerr << "hilemu: --pcap " << capture->path() << ": writing the capture failed (disk full?); it is incomplete\n";
+    return kExitLinkFailed;
   }
   if (!served) {
     std::cerr << "hilemu: " << served.error().message << '\n';
@@ -254,8 +270,12 @@ int main(int argc, char** argv) {
                  "as the first line, and paces the image's simulated time to the wall clock; "
                  "the host talks to QEMU's USART1. See docs/firmware-board.md")
       ->check(CLI::ExistingDirectory);
+  cli.add_option("--pcap", options.pcap,
+                 "write the link's traffic, both directions, to this pcapng file (Wireshark, "
+                 "tshark with share/hilbench/wireshark/hilbench.lua; docs/wireshark.md), time "
+                 "since hilemu began serving");
   cli.footer("Exit status: 0 stopped by SIGINT/SIGTERM (or, with --control stdio, stdin closed), "
-             "1 the link failed while serving, "
+             "1 the link failed while serving or the --pcap file could not be written, "
              "2 bad arguments, plant file or device.");
   try {
     cli.parse(argc, argv);
@@ -264,9 +284,9 @@ int main(int argc, char** argv) {
   }
 
   if (!options.pil_channel.empty()) {
-    if (cli.get_option("--link")->count() > 0 || !options.pty_link.empty()) {
-      std::cerr << "hilemu: --pil-channel serves the plant, not a link: drop --link and "
-                   "--pty-link (the host connects to QEMU's USART1)\n";
+    if (cli.get_option("--link")->count() > 0 || !options.pty_link.empty() || !options.pcap.empty()) {
+      std::cerr << "hilemu: --pil-channel serves the plant, not a link: drop --link, --pty-link "
+                   "and --pcap (the host connects to QEMU's USART1)\n";
       return kExitUsage;
     }
     try {

@@ -1,7 +1,8 @@
-# hilemu as a real process over a pty: handshake, telemetry rates, watchdog, errors.
+# hilemu as a real process over a pty: handshake, telemetry rates, watchdog, errors, its --pcap
+# capture decoded by tshark.
 hil_add_gtest(hil_hilemu_integration_tests LABELS integration
   SOURCES hilemu_pty_test.cpp
-  LIBS hil::protocol
+  LIBS hil::protocol hil_test_support
   RUNS hilemu)
 
 # hilemu over SocketCAN, and a live tshark capture of it decoded with the generated dissector:

@@ -14,6 +14,7 @@
 #include "hilemu_process.hpp"
 #include "link_session.hpp"
 #include "pty_client.hpp"
+#include "tshark.hpp"
 
 namespace hil::test {
 namespace {
@@ -162,6 +163,62 @@ TEST(HilemuErrors, ClientSideLinksAreRefusedNamingTheServedOnes) {
     const std::string message = process.stderr_text();
     EXPECT_NE(message.find("hilemu serves one of: --link pty"), std::string::npos) << message;
   }
+}
+
+// hilemu --pcap: the session's traffic, both directions, as a capture tshark decodes with the
+// generated dissector exactly as the bench's decoder decodes the same packets.
+TEST(HilemuPcap, CapturesBothDirectionsForTsharkAsTheBenchDecodesThem) {
+  ASSERT_EQ(tshark_problem(), "");
+  const std::filesystem::path capture =
+      std::filesystem::path(HIL_BINARY_DIR) / ("hilemu-test-" + std::to_string(::getpid()) + ".pcapng");
+  {
+    HilemuProcess process({"--link", "pty", "--seed", "7", "--robot",
+                           std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml", "--pcap",
+                           capture.string()});
+    ASSERT_TRUE(process.started());
+    const auto device = process.first_line(milliseconds(5000));
+    ASSERT_TRUE(device.has_value()) << process.stderr_text();
+    {
+      PtyClient client(*device);
+      ASSERT_TRUE(client.open()) << *device;
+      expect_handshake(client, 4);
+      client.send(proto::MotorVelocity{1, 300});
+      keep_alive(client, milliseconds(300));
+    }
+    const auto status = process.stop(SIGTERM, milliseconds(3000));
+    ASSERT_TRUE(status.has_value() && *status == 0) << process.stderr_text();
+  }
+  const BenchCapture bench = bench_decode(capture.string());
+  ASSERT_EQ(bench.problem, "");
+  const TsharkRows decoded = tshark_fields(capture.string(), comparison_fields());
+  ASSERT_EQ(decoded.problem, "");
+  ASSERT_EQ(decoded.rows.size(), bench.packets.size());
+  FieldComparison comparison;
+  for (std::size_t i = 0; i < bench.packets.size(); ++i) {
+    compare_packet(decoded.rows[i], bench.packets[i], comparison);
+  }
+  std::printf("hilemu --pcap: %zu packets (%zu host to firmware, %zu firmware to host); %s\n", bench.packets.size(),
+              bench.host_to_firmware, bench.firmware_to_host, comparison.summary().c_str());
+  for (const std::string& difference : comparison.differences) {
+    ADD_FAILURE() << difference;
+  }
+  EXPECT_EQ(comparison.equal, comparison.compared);
+  // Hello, the Heartbeats and the velocity command; telemetry at 200 Hz for some 0.6 s.
+  EXPECT_GE(bench.host_to_firmware, 5U);
+  EXPECT_GE(bench.firmware_to_host, 50U);
+  std::filesystem::remove(capture);
+}
+
+TEST(HilemuErrors, AnUnwritablePcapFileIsAClearErrorWithExitCode2) {
+  HilemuProcess process({"--link", "pty", "--robot", std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml",
+                         "--pcap", "/nonexistent-dir/wire.pcapng"});
+  ASSERT_TRUE(process.started());
+  const auto status = process.wait_exit(milliseconds(5000));
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 2);
+  const std::string message = process.stderr_text();
+  EXPECT_NE(message.find("--pcap /nonexistent-dir/wire.pcapng: cannot write the capture file"), std::string::npos)
+      << message;
 }
 
 }  // namespace

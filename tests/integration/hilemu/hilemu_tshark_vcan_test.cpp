@@ -53,8 +53,8 @@ void drive(transport::Endpoint& endpoint, const std::atomic<bool>& stop) {
 
 TEST(HilemuTsharkVcan, ALiveCaptureOfBothDirectionsDecodesAsTheBenchDecodes) {
   // Each tshark start takes about half a minute inside User-Mode Linux (its libraries page in
-  // through hostfs), so there are two: the live capture decoded as it comes, and the raw bytes
-  // read back without the dissector. hilemu starts once the capture runs: started earlier, its
+  // through hostfs), so there are two: the live capture decoded as it comes, and the frames'
+  // bytes read back without the dissector for the bench's decoder. hilemu starts once the capture runs: started earlier, its
   // real-time loop would slow tshark's start-up several times over on UML's one CPU.
   ASSERT_EQ(tshark_missing(), "");
   auto endpoint = transport::open_can(kInterface);
@@ -88,37 +88,23 @@ TEST(HilemuTsharkVcan, ALiveCaptureOfBothDirectionsDecodesAsTheBenchDecodes) {
   EXPECT_TRUE(stopped.has_value() && *stopped == 0) << hilemu->stderr_text();
   ASSERT_EQ(decoded.problem, "");
 
-  // The frames' bytes as tshark reads them without the dissector, for the bench's decoder.
-  const TsharkRows raw = tshark_fields(capture.string(), {"can.id", "can.len", "data.data"}, "", Dissector::kNotLoaded);
-  ASSERT_EQ(raw.problem, "");
+  const BenchCapture bench = bench_decode(capture.string());
+  ASSERT_EQ(bench.problem, "");
   ASSERT_EQ(decoded.rows.size(), static_cast<std::size_t>(kPackets));
-  ASSERT_EQ(raw.rows.size(), decoded.rows.size());
+  ASSERT_EQ(bench.packets.size(), decoded.rows.size());
   FieldComparison comparison;
-  int host_to_firmware = 0;
-  for (std::size_t i = 0; i < raw.rows.size(); ++i) {
-    protocol::CanFrame frame;
-    frame.id = static_cast<std::uint16_t>(std::stoul(raw.rows[i][0], nullptr, 0));
-    const auto data = text::parse_hex(raw.rows[i][2]);
-    ASSERT_TRUE(data.ok() && data.value().size() == std::stoul(raw.rows[i][1])) << "packet " << i + 1;
-    frame.len = static_cast<std::uint8_t>(data.value().size());
-    std::copy(data.value().begin(), data.value().end(), frame.data);
-    const auto bench = text::decode_can_frame(frame);
-    ASSERT_TRUE(bench.ok()) << "packet " << i + 1 << ": " << bench.error();
-    host_to_firmware += bench.value().message.message->direction == protocol::Direction::HostToFirmware ? 1 : 0;
-    compare_packet(decoded.rows[i],
-                   {"packet " + std::to_string(i + 1), {}, bench.value().node, bench.value().counter,
-                    {bench.value().message}},
-                   comparison);
+  for (std::size_t i = 0; i < bench.packets.size(); ++i) {
+    compare_packet(decoded.rows[i], bench.packets[i], comparison);
   }
-  std::printf("live capture on %s: %zu frames captured, %zu decoded (%d host to firmware, %zu firmware to host); %s\n",
-              kInterface, raw.rows.size(), decoded.rows.size(), host_to_firmware,
-              raw.rows.size() - static_cast<std::size_t>(host_to_firmware), comparison.summary().c_str());
+  std::printf("live capture on %s: %zu frames captured, %zu decoded (%zu host to firmware, %zu firmware to host); %s\n",
+              kInterface, bench.packets.size(), decoded.rows.size(), bench.host_to_firmware, bench.firmware_to_host,
+              comparison.summary().c_str());
   for (const std::string& difference : comparison.differences) {
     ADD_FAILURE() << difference;
   }
   EXPECT_EQ(comparison.equal, comparison.compared);
-  EXPECT_GT(host_to_firmware, 0) << "the capture holds no host frame";
-  EXPECT_LT(host_to_firmware, kPackets) << "the capture holds no firmware frame";
+  EXPECT_GT(bench.host_to_firmware, 0U) << "the capture holds no host frame";
+  EXPECT_GT(bench.firmware_to_host, 0U) << "the capture holds no firmware frame";
 }
 
 }  // namespace
