@@ -100,16 +100,10 @@ TEST(Wireshark, EveryGoldenVectorDecodesAsTheBenchDecodesIt) {
   ASSERT_FALSE(capture.packets.empty());
   const TsharkRows decoded = tshark_fields(capture.path, comparison_fields());
   ASSERT_EQ(decoded.problem, "");
-  ASSERT_EQ(decoded.rows.size(), capture.packets.size());
-  FieldComparison comparison;
-  for (std::size_t i = 0; i < capture.packets.size(); ++i) {
-    compare_packet(decoded.rows[i], capture.packets[i], comparison);
-  }
+  const FieldComparison comparison = compare_capture(decoded.rows, capture.packets);
   std::printf("%zu packets (every golden vector as a serial and a CAN frame); %s\n", capture.packets.size(),
               comparison.summary().c_str());
-  for (const std::string& difference : comparison.differences) {
-    ADD_FAILURE() << difference;
-  }
+  EXPECT_TRUE(comparison.differences.empty()) << comparison.details();
   EXPECT_EQ(comparison.equal, comparison.compared);
   EXPECT_EQ(comparison.compared, comparisons_of(capture.packets));
 }
@@ -157,15 +151,9 @@ TEST(Wireshark, FramesOfSeveralRecordsDecodeRecordByRecord) {
   }
   const TsharkRows decoded = tshark_fields(path, comparison_fields());
   ASSERT_EQ(decoded.problem, "");
-  ASSERT_EQ(decoded.rows.size(), packets.size());
-  FieldComparison comparison;
-  for (std::size_t i = 0; i < packets.size(); ++i) {
-    compare_packet(decoded.rows[i], packets[i], comparison);
-  }
+  const FieldComparison comparison = compare_capture(decoded.rows, packets);
   std::printf("2 frames, 8 records; %s\n", comparison.summary().c_str());
-  for (const std::string& difference : comparison.differences) {
-    ADD_FAILURE() << difference;
-  }
+  EXPECT_TRUE(comparison.differences.empty()) << comparison.details();
   EXPECT_EQ(comparison.equal, comparison.compared);
   EXPECT_EQ(comparison.compared, comparisons_of(packets));
 }

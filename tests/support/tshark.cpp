@@ -203,6 +203,27 @@ std::string FieldComparison::summary() const {
   return "fields compared: " + std::to_string(equal) + " of " + std::to_string(compared) + " equal";
 }
 
+std::string FieldComparison::details() const {
+  std::string text;
+  for (const std::string& difference : differences) {
+    text += difference + "\n";
+  }
+  return text;
+}
+
+FieldComparison compare_capture(const std::vector<std::vector<std::string>>& rows, const std::vector<BenchPacket>& bench) {
+  FieldComparison comparison;
+  if (rows.size() != bench.size()) {
+    comparison.differences.push_back("tshark decoded " + std::to_string(rows.size()) + " packets, the bench " +
+                                     std::to_string(bench.size()));
+    return comparison;
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    compare_packet(rows[i], bench[i], comparison);
+  }
+  return comparison;
+}
+
 std::vector<std::string> comparison_fields() {
   std::vector<std::string> fields = {"hilbench.direction", "hilbench.sequence", "hilbench.node",
                                      "hilbench.counter",   "hilbench.message_id", "_ws.expert.message",

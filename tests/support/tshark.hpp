@@ -56,6 +56,8 @@ struct FieldComparison {
   int equal = 0;
   std::vector<std::string> differences;
   std::string summary() const;  // "fields compared: N of M equal"
+  // Every difference on a line of its own, for a failing test's message.
+  std::string details() const;
 };
 
 // The fields compare_packet reads, in the order tshark_fields must be given them: the link
@@ -66,5 +68,7 @@ std::vector<std::string> comparison_fields();
 // direction, sequence or node and counter, message ids, every field at its resolution, no
 // expert info, and the Info column holding the bench's logical text of every message.
 void compare_packet(const std::vector<std::string>& row, const BenchPacket& bench, FieldComparison& comparison);
+// compare_packet over a whole capture, packet by packet; a different packet count is a difference.
+FieldComparison compare_capture(const std::vector<std::vector<std::string>>& rows, const std::vector<BenchPacket>& bench);
 
 }  // namespace hil::test

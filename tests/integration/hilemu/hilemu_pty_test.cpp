@@ -192,16 +192,10 @@ TEST(HilemuPcap, CapturesBothDirectionsForTsharkAsTheBenchDecodesThem) {
   ASSERT_EQ(bench.problem, "");
   const TsharkRows decoded = tshark_fields(capture.string(), comparison_fields());
   ASSERT_EQ(decoded.problem, "");
-  ASSERT_EQ(decoded.rows.size(), bench.packets.size());
-  FieldComparison comparison;
-  for (std::size_t i = 0; i < bench.packets.size(); ++i) {
-    compare_packet(decoded.rows[i], bench.packets[i], comparison);
-  }
+  const FieldComparison comparison = compare_capture(decoded.rows, bench.packets);
   std::printf("hilemu --pcap: %zu packets (%zu host to firmware, %zu firmware to host); %s\n", bench.packets.size(),
               bench.host_to_firmware, bench.firmware_to_host, comparison.summary().c_str());
-  for (const std::string& difference : comparison.differences) {
-    ADD_FAILURE() << difference;
-  }
+  EXPECT_TRUE(comparison.differences.empty()) << comparison.details();
   EXPECT_EQ(comparison.equal, comparison.compared);
   // Hello, the Heartbeats and the velocity command; telemetry at 200 Hz for some 0.6 s.
   EXPECT_GE(bench.host_to_firmware, 5U);

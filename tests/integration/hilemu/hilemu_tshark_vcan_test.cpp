@@ -91,17 +91,11 @@ TEST(HilemuTsharkVcan, ALiveCaptureOfBothDirectionsDecodesAsTheBenchDecodes) {
   const BenchCapture bench = bench_decode(capture.string());
   ASSERT_EQ(bench.problem, "");
   ASSERT_EQ(decoded.rows.size(), static_cast<std::size_t>(kPackets));
-  ASSERT_EQ(bench.packets.size(), decoded.rows.size());
-  FieldComparison comparison;
-  for (std::size_t i = 0; i < bench.packets.size(); ++i) {
-    compare_packet(decoded.rows[i], bench.packets[i], comparison);
-  }
+  const FieldComparison comparison = compare_capture(decoded.rows, bench.packets);
   std::printf("live capture on %s: %zu frames captured, %zu decoded (%zu host to firmware, %zu firmware to host); %s\n",
               kInterface, bench.packets.size(), decoded.rows.size(), bench.host_to_firmware, bench.firmware_to_host,
               comparison.summary().c_str());
-  for (const std::string& difference : comparison.differences) {
-    ADD_FAILURE() << difference;
-  }
+  EXPECT_TRUE(comparison.differences.empty()) << comparison.details();
   EXPECT_EQ(comparison.equal, comparison.compared);
   EXPECT_GT(bench.host_to_firmware, 0U) << "the capture holds no host frame";
   EXPECT_GT(bench.firmware_to_host, 0U) << "the capture holds no firmware frame";
