@@ -1,5 +1,6 @@
 # The trace of one run and its files: the model, samples.csv and its columns, run.json, the wire
-# logs (serial and candump -L), manifest and trace hash, fixture recordings, validation.
+# logs (serial and candump -L), manifest and trace hash, fixture recordings, validation, the
+# pcapng capture of the wire.
 add_library(hil_bench_trace STATIC
   src/candump_codec.cpp
   src/candump_wire_log.cpp
@@ -16,6 +17,7 @@ add_library(hil_bench_trace STATIC
   src/trace_files.cpp
   src/trace_hash.cpp
   src/validate.cpp
+  src/wire_pcapng.cpp
 )
 add_library(hil::bench_trace ALIAS hil_bench_trace)
 hil_bench_part(hil_bench_trace

@@ -1,5 +1,6 @@
 #include "hil/transport/pcapng_writer.hpp"
 
+#include <algorithm>
 #include <string_view>
 
 #include "hil/protocol/capture.hpp"
@@ -33,20 +34,11 @@ class Block {
     u32(type);
     u32(0);  // total length, set by write_to
   }
-  void u8(std::uint8_t value) { data_.push_back(value); }
-  void u16(std::uint16_t value) {
-    u8(static_cast<std::uint8_t>(value));
-    u8(static_cast<std::uint8_t>(value >> 8U));
-  }
-  void u32(std::uint32_t value) {
-    u16(static_cast<std::uint16_t>(value));
-    u16(static_cast<std::uint16_t>(value >> 16U));
-  }
+  void u16(std::uint16_t value) { little_endian(value); }
+  void u32(std::uint32_t value) { little_endian(value); }
   void bytes(std::span<const std::uint8_t> data) {
     data_.insert(data_.end(), data.begin(), data.end());
-    while (data_.size() % 4U != 0) {
-      u8(0);
-    }
+    data_.resize((data_.size() + 3U) / 4U * 4U, 0);
   }
   void option(std::uint16_t code, std::span<const std::uint8_t> value) {
     u16(code);
@@ -63,14 +55,19 @@ class Block {
   void write_to(std::ostream& out) {
     const auto total = static_cast<std::uint32_t>(data_.size() + 4U);
     u32(total);
-    for (unsigned i = 0; i < 4; ++i) {
-      data_[4 + i] = static_cast<std::uint8_t>(total >> (8U * i));
-    }
+    std::copy_n(data_.end() - 4, 4, data_.begin() + 4);
     out.write(reinterpret_cast<const char*>(data_.data()), static_cast<std::streamsize>(data_.size()));
     out.flush();  // a crashed run still leaves its traffic on disk, as the candump writer does
   }
 
  private:
+  template <class T>
+  void little_endian(T value) {
+    for (unsigned i = 0; i < sizeof(T); ++i) {
+      data_.push_back(static_cast<std::uint8_t>(value >> (8U * i)));
+    }
+  }
+
   std::vector<std::uint8_t> data_;
 };
 

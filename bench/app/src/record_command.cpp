@@ -20,6 +20,7 @@
 #include "hil/bench/scenario/suite.hpp"
 #include "hil/bench/trace/fixture_recording.hpp"
 #include "hil/bench/trace/trace_hash.hpp"
+#include "hil/bench/trace/wire_pcapng.hpp"
 
 #ifndef HIL_BENCH_VERSION
 #error "bench/CMakeLists.txt defines HIL_BENCH_VERSION for this file"
@@ -39,6 +40,7 @@ struct RecordOptions {
   std::optional<std::uint64_t> seed;
   bool force = false;
   bool allow_failing = false;
+  std::string pcap;
 };
 
 int fail(const std::string& what, int code) {
@@ -104,6 +106,11 @@ int record(const RecordOptions& options) {
       trace::write_fixture_recording(options.out, trace, trace::candump_codec(),
                                      provenance_of(options, *scenario, seed), options.force);
   if (!written.ok()) return fail(written.error().message, kExitBadInput);
+  if (!options.pcap.empty()) {
+    if (auto captured = trace::write_wire_pcapng(options.pcap, trace); !captured.ok()) {
+      return fail(captured.error().message, kExitBadInput);
+    }
+  }
   std::printf("recorded %s (seed %llu, %s) into %s: %zu samples, %zu wire events, trace hash %s\n",
               scenario->name.c_str(), static_cast<unsigned long long>(seed),
               trace.verdict.passed ? "passed" : "FAILED, recorded with --allow-failing",
@@ -132,6 +139,9 @@ void add_record_command(CLI::App& app, int& exit_code) {
   record_app->add_flag("--allow-failing", options->allow_failing,
                        "Record even when the run's verdict failed (the recording then holds "
                        "the failure)");
+  record_app->add_option("--pcap", options->pcap,
+                         "Also write the run's wire traffic, both directions, to this pcapng "
+                         "file (not part of the recording; docs/wireshark.md)");
   record_app->callback([options, &exit_code] { exit_code = record(*options); });
 }
 

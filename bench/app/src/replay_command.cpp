@@ -22,6 +22,7 @@
 #include "hil/bench/scenario/recording_check.hpp"
 #include "hil/bench/scenario/replay.hpp"
 #include "hil/bench/trace/sample_columns.hpp"
+#include "hil/bench/trace/wire_pcapng.hpp"
 
 namespace hil::bench::app {
 namespace {
@@ -150,7 +151,7 @@ int replay(const ReplayArgs& args) {
   }
   print_report(*replayed, recording->trace, commands);
   if (!args.trace_dir.empty()) {
-    auto written = tr::write_trace_directory(args.trace_dir, *replayed, tr::candump_codec());
+    auto written = tr::write_trace_directory_with_capture(args.trace_dir, *replayed, tr::candump_codec());
     if (!written.ok()) return fail(written.error().message);
   }
   const std::vector<std::string> failures = sc::band_failures(*replayed, recording->trace, spec);
@@ -179,7 +180,8 @@ void add_replay_command(CLI::App& app, int& exit_code) {
                          "COLUMN=TOLERANCE on a truth_* or wheel_*_speed_rad_s column, in its "
                          "unit (repeatable); default: the scenario's compare bands on those");
   replay_app->add_option("--trace", args->trace_dir,
-                         "Write the replay's trace files into this directory");
+                         "Write the replay's trace files into this directory, with wire.pcapng "
+                         "(docs/wireshark.md)");
   replay_app->callback([args, &exit_code] { exit_code = replay(*args); });
 }
 

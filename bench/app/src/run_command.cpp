@@ -25,6 +25,7 @@
 #include "hil/bench/scenario/scenario_file.hpp"
 #include "hil/bench/scenario/suite.hpp"
 #include "hil/bench/trace/trace_files.hpp"
+#include "hil/bench/trace/wire_pcapng.hpp"
 #include "hil/transport/link_spec.hpp"
 
 namespace hil::bench::app {
@@ -42,6 +43,7 @@ struct RunCommandOptions {
   std::string junit;
   std::string report_dir;
   std::string trace_dir;
+  std::string pcap;
 };
 
 struct Job {
@@ -98,12 +100,17 @@ std::string write_outputs(const RunCommandOptions& options, report::RunRecord& r
   if (!options.trace_dir.empty()) {
     std::string page = report::run_page_path(record.trace.header, record.several_seeds);
     page.resize(page.size() - std::string_view(".html").size());
-    auto written = trace::write_trace_directory(std::filesystem::path(options.trace_dir) / page,
-                                                record.trace, codec);
+    auto written = trace::write_trace_directory_with_capture(std::filesystem::path(options.trace_dir) / page,
+                                                             record.trace, codec);
     if (!written.ok()) return written.error().message;
     record.trace_hash = written.value();
   } else if (auto hash = trace::trace_hash(record.trace, codec); hash.ok()) {
     record.trace_hash = hash.value();
+  }
+  if (!options.pcap.empty()) {
+    if (auto captured = trace::write_wire_pcapng(options.pcap, record.trace); !captured.ok()) {
+      return captured.error().message;
+    }
   }
   if (!options.report_dir.empty()) {
     auto page = report::write_run_page(options.report_dir, record);
@@ -154,6 +161,11 @@ int run_all(const RunCommandOptions& options) {
   for (const sc::Scenario& scenario : *scenarios) {
     const std::uint64_t first = options.seed.value_or(scenario.seed);
     for (unsigned k = 0; k < options.seeds; ++k) jobs.push_back({&scenario, first + k});
+  }
+  if (!options.pcap.empty() && jobs.size() != 1) {
+    return usage_error("--pcap " + options.pcap + " takes the capture of one run, and these are " +
+                       std::to_string(jobs.size()) +
+                       "; give one scenario and one seed, or use --trace DIR (each run's wire.pcapng)");
   }
   const bool several_seeds = options.seeds > 1;
   std::vector<JobOutcome> outcomes(jobs.size());
@@ -221,7 +233,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
   run->add_option("-j", options->jobs, "Scenarios to run in parallel threads");
   run->add_option("--junit", options->junit, "Write the results as JUnit XML to this file");
   run->add_option("--report", options->report_dir, "Write one HTML page per run into this directory");
-  run->add_option("--trace", options->trace_dir, "Write each run's trace files into this directory");
+  run->add_option("--trace", options->trace_dir,
+                  "Write each run's trace files into this directory, with wire.pcapng, the wire "
+                  "traffic for Wireshark (docs/wireshark.md)");
+  run->add_option("--pcap", options->pcap,
+                  "Write the run's wire traffic, both directions, to this pcapng file (one run "
+                  "only; docs/wireshark.md)");
   run->callback([options, &exit_code] { exit_code = run_all(*options); });
 }
 

@@ -51,3 +51,11 @@ hil_add_gtest(hil_bench_record_cli_tests LABELS unit
 hil_add_gtest(hil_bench_candump_log_tests LABELS unit
   SOURCES candump_wire_log_test.cpp
   LIBS hil::bench_scenario hil::bench_trace hil::protocol)
+
+# The wire as pcapng: the fixture recordings decoded by Debian's tshark against the bench's
+# decoder (label conformance, like the golden vectors: it fails, never skips, without tshark), and
+# `hilbench run --pcap/--trace`, `record --pcap` as a user runs them.
+hil_add_gtest(hil_bench_wire_pcapng_tests LABELS conformance
+  SOURCES wire_pcapng_test.cpp
+  LIBS hil::bench_trace hil::protocol hil_test_support
+  RUNS hilbench)

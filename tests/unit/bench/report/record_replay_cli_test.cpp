@@ -27,7 +27,7 @@ std::string file_text(const std::filesystem::path& path) {
 TEST(RecordCli, HelpNamesEveryOption) {
   const CliRun run = hilbench("record --help");
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* option : {"--out", "--seed", "--force", "--allow-failing", "Exit 0"}) {
+  for (const char* option : {"--out", "--seed", "--force", "--allow-failing", "--pcap", "Exit 0"}) {
     EXPECT_THAT(run.output, HasSubstr(option));
   }
 }
