@@ -5,8 +5,10 @@
 #include <termios.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -165,12 +167,49 @@ TEST(HilemuErrors, ClientSideLinksAreRefusedNamingTheServedOnes) {
   }
 }
 
+// One packet of a capture as tshark reads it: its time, its pcapng direction flag and the
+// hilbench message ids it holds.
+struct CapturedPacket {
+  double time_s = 0.0;
+  bool inbound = false;
+  std::vector<unsigned> message_ids;
+};
+
+std::vector<CapturedPacket> captured_packets(const std::string& capture) {
+  const TsharkRows rows =
+      tshark_fields(capture, {"frame.time_epoch", "frame.packet_flags_direction", "hilbench.message_id"});
+  EXPECT_EQ(rows.problem, "");
+  std::vector<CapturedPacket> packets;
+  for (const std::vector<std::string>& row : rows.rows) {
+    CapturedPacket packet;
+    packet.time_s = std::stod(row[0]);
+    // epb_flags bits 0-1: 1 inbound, 2 outbound.
+    packet.inbound = (std::stoul(row[1], nullptr, 16) & 3U) == 1U;
+    std::istringstream ids(row[2]);
+    for (std::string id; std::getline(ids, id, ',');) {
+      packet.message_ids.push_back(static_cast<unsigned>(std::stoul(id, nullptr, 0)));
+    }
+    packets.push_back(std::move(packet));
+  }
+  return packets;
+}
+
+template <class Message>
+constexpr unsigned id_of() {
+  return static_cast<unsigned>(Message::kId);
+}
+
 // hilemu --pcap: the session's traffic, both directions, as a capture tshark decodes with the
-// generated dissector exactly as the bench's decoder decodes the same packets.
+// generated dissector exactly as the bench's decoder decodes the same packets, stamped with the
+// real time since hilemu began serving and flagged inbound (host to firmware) or outbound.
 TEST(HilemuPcap, CapturesBothDirectionsForTsharkAsTheBenchDecodesThem) {
   ASSERT_EQ(tshark_problem(), "");
   const std::filesystem::path capture =
       std::filesystem::path(HIL_BINARY_DIR) / ("hilemu-test-" + std::to_string(::getpid()) + ".pcapng");
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point launched = Clock::now();
+  double hello_to_velocity_s = 0.0;
+  double session_s = 0.0;
   {
     HilemuProcess process({"--link", "pty", "--seed", "7", "--robot",
                            std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml", "--pcap",
@@ -181,11 +220,14 @@ TEST(HilemuPcap, CapturesBothDirectionsForTsharkAsTheBenchDecodesThem) {
     {
       PtyClient client(*device);
       ASSERT_TRUE(client.open()) << *device;
+      const Clock::time_point hello_sent = Clock::now();
       expect_handshake(client, 4);
+      hello_to_velocity_s = std::chrono::duration<double>(Clock::now() - hello_sent).count();
       client.send(proto::MotorVelocity{1, 300});
       keep_alive(client, milliseconds(300));
     }
     const auto status = process.stop(SIGTERM, milliseconds(3000));
+    session_s = std::chrono::duration<double>(Clock::now() - launched).count();
     ASSERT_TRUE(status.has_value() && *status == 0) << process.stderr_text();
   }
   const BenchCapture bench = bench_decode(capture.string());
@@ -200,6 +242,49 @@ TEST(HilemuPcap, CapturesBothDirectionsForTsharkAsTheBenchDecodesThem) {
   // Hello, the Heartbeats and the velocity command; telemetry at 200 Hz for some 0.6 s.
   EXPECT_GE(bench.host_to_firmware, 5U);
   EXPECT_GE(bench.firmware_to_host, 50U);
+
+  const std::vector<CapturedPacket> packets = captured_packets(capture.string());
+  ASSERT_EQ(packets.size(), bench.packets.size());
+  std::optional<double> hello_at;
+  std::optional<double> velocity_at;
+  std::optional<double> first_telemetry_at;
+  double last_telemetry_at = 0.0;
+  std::size_t motor_telemetry = 0;
+  for (std::size_t i = 0; i < packets.size(); ++i) {
+    const CapturedPacket& packet = packets[i];
+    ASSERT_FALSE(packet.message_ids.empty()) << "packet " << i + 1 << " holds no message";
+    const bool to_firmware =
+        bench.packets[i].messages.front().message->direction == proto::Direction::HostToFirmware;
+    EXPECT_EQ(packet.inbound, to_firmware) << "packet " << i + 1 << ": at the firmware, host to firmware is inbound";
+    if (i > 0) {
+      EXPECT_GE(packet.time_s, packets[i - 1].time_s) << "packet " << i + 1 << " is older than the one before";
+    }
+    for (const unsigned id : packet.message_ids) {
+      if (id == id_of<proto::Hello>() && !hello_at) hello_at = packet.time_s;
+      if (id == id_of<proto::MotorVelocity>() && !velocity_at) velocity_at = packet.time_s;
+      if (id == id_of<proto::MotorTelemetry>()) {
+        ++motor_telemetry;
+        if (!first_telemetry_at) first_telemetry_at = packet.time_s;
+        last_telemetry_at = packet.time_s;
+      }
+    }
+  }
+  ASSERT_TRUE(hello_at && velocity_at && first_telemetry_at);
+  // Real time: the stamps count wall-clock seconds since hilemu began serving, so none is later
+  // than the session lasted, and the gap between the Hello and the velocity command is the one
+  // the host measured. 30 ms covers the pty's delivery and hilemu's read loop waking on a loaded
+  // 2-core machine; a simulated or mis-scaled clock is off by far more.
+  EXPECT_LE(packets.back().time_s, session_s);
+  EXPECT_NEAR(*velocity_at - *hello_at, hello_to_velocity_s, 0.030);
+  // Four motors' telemetry at the protocol's 200 Hz each, counted over the capture's own stamps:
+  // 10 %, as for the rates the host measures (link_session.hpp).
+  const double telemetry_span_s = last_telemetry_at - *first_telemetry_at;
+  ASSERT_GT(telemetry_span_s, 0.3);
+  const double motor_rate_hz = static_cast<double>(motor_telemetry) / 4.0 / telemetry_span_s;
+  std::printf("hilemu --pcap: Hello to MotorVelocity %.3f s in the capture, %.3f s at the host; motor telemetry "
+              "%.1f Hz per motor over %.3f s of capture time\n",
+              *velocity_at - *hello_at, hello_to_velocity_s, motor_rate_hz, telemetry_span_s);
+  EXPECT_NEAR(motor_rate_hz, 200.0, 20.0);
   std::filesystem::remove(capture);
 }
 
