@@ -25,6 +25,7 @@ endif()
 
 add_subdirectory(protocol)
 if(HIL_BUILD_HOST)
+  add_subdirectory(config)
   add_subdirectory(stack)
   add_subdirectory(transport)
   add_subdirectory(emulator)

@@ -12,7 +12,8 @@ install(TARGETS hil_protocol hil_stack EXPORT hilbenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY protocol/include/hil stack/include/hil DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The robot-file loader's header names the files' error type, hil/config/file_error.hpp.
+install(DIRECTORY protocol/include/hil stack/include/hil config/include/hil DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS hilbench hilemu RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The Wireshark dissector generated from the message table (docs/wireshark.md).
 install(FILES protocol/wireshark/hilbench.lua DESTINATION ${CMAKE_INSTALL_DATADIR}/hilbench/wireshark)

@@ -1,8 +1,7 @@
-# The control stack (Eigen only) and, separately, its robot-file loader (yaml-cpp), so that
-# consumers of hil::stack need no YAML library. The loader's header (hil/stack/robot_file.hpp)
+# The control stack (Eigen only) and, separately, its robot-file loader (on hil::config, yaml-cpp
+# inside), so that consumers of hil::stack need no YAML library. The loader's header (hil/stack/robot_file.hpp)
 # lives with the stack's and includes no yaml-cpp header.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
 
 add_library(hil_stack
   src/frames.cpp
@@ -30,11 +29,8 @@ target_link_libraries(hil_stack PUBLIC Eigen3::Eigen)
 target_compile_features(hil_stack PUBLIC cxx_std_20)
 hil_target_options(hil_stack)
 
-add_library(hil_stack_config
-  src/config/robot_file.cpp
-  src/config/yaml_reader.cpp
-  src/config/quantity.cpp
-)
+# The reader and the unit parser are hil::config's, shared with the plant and scenario loaders.
+add_library(hil_stack_config src/config/robot_file.cpp)
 add_library(hil::stack_config ALIAS hil_stack_config)
-target_link_libraries(hil_stack_config PUBLIC hil_stack PRIVATE yaml-cpp)
+target_link_libraries(hil_stack_config PUBLIC hil_stack hil::config)
 hil_target_options(hil_stack_config)

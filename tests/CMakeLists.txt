@@ -34,6 +34,7 @@ endfunction()
 
 add_subdirectory(support)
 add_subdirectory(unit/protocol)
+add_subdirectory(unit/config)
 add_subdirectory(unit/stack)
 add_subdirectory(unit/emulator)
 add_subdirectory(unit/transport)

@@ -1,5 +1,5 @@
-// Arbitrary YAML text into the robot-file loader. The only exception allowed out is the loader's
-// RobotFileError, naming the source first so the user can find the line; anything else (a
+// Arbitrary YAML text into the robot-file loader. The only exception allowed out is the files'
+// hil::config::FileError, naming the source first so the user can find the line; anything else (a
 // yaml-cpp exception, std::out_of_range from a conversion, a crash) is a finding. A file that
 // loads must hold what the loader promises: its drivetrain's motors on distinct ports and
 // finite, positive geometry.
@@ -49,9 +49,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     check_loaded(parse_robot_file(text, kSource).config);
-  } catch (const RobotFileError& error) {
+  } catch (const hil::config::FileError& error) {
     const std::string_view message = error.what();
-    const std::string what = "RobotFileError does not start with the source name: " + std::string(message);
+    const std::string what = "FileError does not start with the source name: " + std::string(message);
     HIL_FUZZ_CHECK(message.starts_with(kSource + ":") && message.size() > kSource.size() + 1, what.c_str());
   }
   return 0;

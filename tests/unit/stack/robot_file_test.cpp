@@ -17,7 +17,7 @@ namespace hil::stack {
 namespace {
 
 const std::string kRoot = HIL_SOURCE_DIR;
-constexpr double kExact = 1e-12;  // unit conversion is one multiplication
+constexpr double kExact = 1e-12;  // decimal prefixes convert exactly, angles by one multiplication
 
 const char* const kMinimal = R"(format: 1
 name: test
@@ -44,7 +44,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 std::string error_of(const std::string& text) {
   try {
     (void)parse_robot_file(text, "robot.yaml");
-  } catch (const RobotFileError& error) {
+  } catch (const config::FileError& error) {
     return error.what();
   }
   return "";
@@ -135,7 +135,7 @@ TEST(RobotFile, InvalidValuesAreErrors) {
   EXPECT_CONTAINS(error_of(std::string(kMinimal) + "encoder: {velocity_alpha: 0.5 rad}\n"),
                   "is not a plain number; this key takes a number without unit");
   EXPECT_CONTAINS(error_of(replaced(kMinimal, "{port: 0,", "{port: 0, bemf_offset: 2.5 counts,")),
-                  "BEMF counts are whole numbers");
+                  "motors.front_left.bemf_offset: '2.5 counts' is not a whole number of counts");
 }
 
 TEST(RobotFile, FormatVersionIsChecked) {
@@ -169,7 +169,7 @@ TEST(RobotFile, MissingFileSaysSo) {
   try {
     (void)load_robot_file("/nonexistent/robot.yaml");
     FAIL() << "no error";
-  } catch (const RobotFileError& error) {
+  } catch (const config::FileError& error) {
     EXPECT_CONTAINS(error.what(), "/nonexistent/robot.yaml: cannot open the robot file");
   }
 }

@@ -1,23 +1,19 @@
 #pragma once
 
 // Loads a robot definition file (YAML, `format: 1`, reference in docs/robot-file.md) into a
-// RobotConfig. Physical values carry their unit ("37.5 mm"); unknown keys, missing units and
-// invalid values throw RobotFileError whose message starts with file:line. This is load time:
-// the only place in the stack where exceptions report user errors. Link hil::stack_config.
+// RobotConfig. Physical values carry their unit ("37.5 mm", docs/units.md); unknown keys, missing
+// units and invalid values throw hil::config::FileError, the error of every file the project
+// reads, whose message starts with file:line:column. This is load time: the only place in the
+// stack where exceptions report user errors. Link hil::stack_config.
 
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "hil/config/file_error.hpp"
 #include "hil/stack/robot_config.hpp"
 
 namespace hil::stack {
-
-class RobotFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct RobotFile {
   RobotConfig config;
