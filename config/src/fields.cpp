@@ -197,8 +197,7 @@ std::optional<std::string> Fields::scalar(const std::string& key, bool has_fallb
   const YAML::Node value = lookup(*node_, key);
   if (absent(value)) {
     if (has_fallback) return std::nullopt;
-    fail_here("missing required key '" + full(key) + "'; add it (see " +
-              std::string(file_->kind.reference) + ")");
+    fail_missing(key);
   }
   if (!value.IsScalar()) fail(key, "expected a single value, not a list or mapping");
   return value.Scalar();
@@ -237,10 +236,7 @@ std::vector<double> Fields::quantities(const std::string& key, std::string_view 
                                        std::size_t count) {
   accept(key);
   const YAML::Node list = lookup(*node_, key);
-  if (absent(list)) {
-    fail_here("missing required key '" + full(key) + "'; add it (see " +
-              std::string(file_->kind.reference) + ")");
-  }
+  if (absent(list)) fail_missing(key);
   const std::string example = count == 2 ? "[0.5 " + std::string(unit) + ", 1.2 " + std::string(unit) + "]"
                                          : "[1 " + std::string(unit) + ", ...]";
   if (!list.IsSequence() || list.size() != count) {
@@ -347,12 +343,27 @@ std::vector<ListText> Fields::texts(const std::string& key) {
   return out;
 }
 
+std::string Fields::old_form_problem(const OldForm& old) const {
+  return "'" + std::string(old.old_key) + "' is the old form; write '" + std::string(old.key) + ": " +
+         with_unit(lookup(*node_, std::string(old.old_key)), old.unit) + "'";
+}
+
+void Fields::fail_missing(const std::string& key) const {
+  // A required key written in the old form is that mistake, not a missing key.
+  for (const OldForm& old : file_->kind.old_forms) {
+    if (old.key == key && has(std::string(old.old_key))) {
+      fail_at_key(std::string(old.old_key), old_form_problem(old));
+    }
+  }
+  fail_here("missing required key '" + full(key) + "'; add it (see " +
+            std::string(file_->kind.reference) + ")");
+}
+
 std::string Fields::unknown_key_problem(const std::string& key) const {
   for (const OldForm& old : file_->kind.old_forms) {
     if (old.old_key == key &&
         std::find(used_.begin(), used_.end(), std::string(old.key)) != used_.end()) {
-      return "'" + key + "' is the old form; write '" + std::string(old.key) + ": " +
-             with_unit(lookup(*node_, key), old.unit) + "'";
+      return old_form_problem(old);
     }
   }
   std::string problem = "unknown key '" + full(key) + "'";

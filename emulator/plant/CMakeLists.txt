@@ -1,8 +1,7 @@
 # hil_plant: the emulated robot the firmware drives (motors, battery, sensing, IMU, Box2D chassis,
-# map and plant files). It implements the firmware's hardware boundary and sees nothing else of
+# map and plant files, read with hil::config). It implements the firmware's hardware boundary and sees nothing else of
 # the firmware: the core's sources are not part of it.
 find_package(box2d REQUIRED)
-find_package(yaml-cpp REQUIRED)
 
 add_library(hil_plant STATIC
   src/bemf_sense.cpp
@@ -13,13 +12,12 @@ add_library(hil_plant STATIC
   src/imu_model.cpp
   src/map_loader.cpp
   src/plant.cpp
-  src/yaml_section.cpp
 )
 add_library(hil::plant ALIAS hil_plant)
 target_include_directories(hil_plant
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hil_plant PUBLIC hil::firmware_hardware PRIVATE box2d::box2d yaml-cpp)
+target_link_libraries(hil_plant PUBLIC hil::firmware_hardware PRIVATE box2d::box2d hil::config)
 hil_target_options(hil_plant)
 
 # The no-op Box2D profiling timer: nothing references it, so as a member of the static library

@@ -35,7 +35,7 @@ endfunction()
 hil_add_fuzzer(deframer SOURCES deframer_fuzz.cpp LIBS hil::protocol)
 hil_add_fuzzer(can_decoder SOURCES can_decoder_fuzz.cpp LIBS hil::protocol)
 hil_add_fuzzer(robot_loader SOURCES robot_loader_fuzz.cpp LIBS hil::stack_config)
-hil_add_fuzzer(plant_loader SOURCES plant_loader_fuzz.cpp LIBS hil::plant)
+hil_add_fuzzer(plant_loader SOURCES plant_loader_fuzz.cpp LIBS hil::plant hil::config)
 # The plant fuzzer links the fixture maps next to its temporary plant file.
 target_compile_definitions(fuzz_plant_loader PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hil_add_fuzzer(candump_reader SOURCES candump_reader_fuzz.cpp LIBS hil::transport)

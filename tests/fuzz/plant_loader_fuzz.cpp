@@ -1,6 +1,6 @@
-// Arbitrary YAML text into the plant-file loader. The only exception allowed out is the loader's
-// configuration error, exactly std::runtime_error (yaml-cpp's exceptions derive from it too, so
-// the type is compared, not caught by base) with a location first. A file that loads must pass
+// Arbitrary YAML text into the plant-file loader. The only exception allowed out is the files'
+// hil::config::FileError with a location first; any other (a yaml-cpp exception, a standard
+// library error) escapes and is a finding. A file that loads must pass
 // validate_plant_config again and give a plant that steps to finite states, which is what the
 // loader's stability checks promise.
 #include <cmath>
@@ -12,10 +12,10 @@
 #include <string>
 #include <string_view>
 #include <system_error>
-#include <typeinfo>
 #include <unistd.h>
 
 #include "fuzz_check.hpp"
+#include "hil/config/file_error.hpp"
 #include "hil/emulator/plant.hpp"
 
 namespace {
@@ -76,9 +76,7 @@ void check_steps(const PlantConfig& config) {
   HIL_FUZZ_CHECK(finite_truth(plant.ground_truth()), "a loaded plant stepped to a non-finite state");
 }
 
-void check_error(const std::runtime_error& error) {
-  const std::string escaped = std::string("an exception other than the loader's escaped: ") + typeid(error).name();
-  HIL_FUZZ_CHECK(typeid(error) == typeid(std::runtime_error), escaped.c_str());
+void check_error(const hil::config::FileError& error) {
   const std::string_view message = error.what();
   // The plant file or the map file it names comes first, as "path:" or "path:line:column:".
   const std::size_t colon = message.find(':');
@@ -99,7 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   PlantConfig config;
   try {
     config = load_plant_config(plant_path().string());
-  } catch (const std::runtime_error& error) {
+  } catch (const hil::config::FileError& error) {
     check_error(error);
     return 0;
   }

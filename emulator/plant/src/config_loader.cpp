@@ -1,9 +1,11 @@
+#include <algorithm>
 #include <filesystem>
+#include <span>
 #include <stdexcept>
 #include <system_error>
 
+#include "hil/config/fields.hpp"
 #include "hil/emulator/plant/config.hpp"
-#include "yaml_section.hpp"
 
 namespace hil::emulator::plant {
 namespace {
@@ -14,145 +16,177 @@ constexpr double kMaxMass_kg = 50.0;
 constexpr const char* kDifferentialWheels[] = {"left", "right"};
 constexpr const char* kMecanumWheels[] = {"front_left", "front_right", "back_left", "back_right"};
 
-void read_motor(YamlSection section, MotorConfig& motor) {
-  section.read_positive("resistance_ohm", motor.resistance_ohm);
-  section.read_positive("inductance_h", motor.inductance_h);
-  section.read_positive("ke_v_s_rad", motor.ke_v_s_rad);
-  section.read_positive("kt_nm_a", motor.kt_nm_a);
-  section.read_positive("gear_ratio", motor.gear_ratio);
-  section.read_positive("rotor_inertia_kg_m2", motor.rotor_inertia_kg_m2);
-  section.read_non_negative("wheel_inertia_kg_m2", motor.wheel_inertia_kg_m2);
-  section.read_non_negative("viscous_nm_s_rad", motor.viscous_nm_s_rad);
-  section.read_non_negative("coulomb_nm", motor.coulomb_nm);
-  section.read_non_negative("stiction_nm", motor.stiction_nm);
-  section.read_non_negative("diode_drop_v", motor.diode_drop_v);
-  section.finish();
+using config::Fields;
+using config::Range;
+
+// The keys whose name carried the unit before values did, and the unit their numbers were in.
+constexpr config::OldForm kOldForms[] = {
+    {"physics_step_us", "physics_step", "us"},
+    {"mass_kg", "mass", "kg"},
+    {"length_m", "length", "m"},
+    {"width_m", "width", "m"},
+    {"wheel_radius_m", "wheel_radius", "m"},
+    {"wheelbase_m", "wheelbase", "m"},
+    {"track_width_m", "track_width", "m"},
+    {"slip_speed_m_s", "slip_speed", "m/s"},
+    {"caster_x_m", "caster_x", "m"},
+    {"resistance_ohm", "resistance", "ohm"},
+    {"inductance_h", "inductance", "H"},
+    {"ke_v_s_rad", "ke", "V*s/rad"},
+    {"kt_nm_a", "kt", "N*m/A"},
+    {"rotor_inertia_kg_m2", "rotor_inertia", "kg*m^2"},
+    {"wheel_inertia_kg_m2", "wheel_inertia", "kg*m^2"},
+    {"viscous_nm_s_rad", "viscous", "N*m*s/rad"},
+    {"coulomb_nm", "coulomb", "N*m"},
+    {"stiction_nm", "stiction", "N*m"},
+    {"diode_drop_v", "diode_drop", "V"},
+    {"open_circuit_v", "open_circuit", "V"},
+    {"internal_resistance_ohm", "internal_resistance", "ohm"},
+    {"quiescent_current_a", "quiescent_current", "A"},
+    {"noise_counts", "noise", "counts"},
+    {"offset_counts_min", "offset_min", "counts"},
+    {"offset_counts_max", "offset_max", "counts"},
+    {"gyro_noise_dps", "gyro_noise", "deg/s"},
+    {"gyro_bias_dps", "gyro_bias", "deg/s"},
+    {"bias_walk_dps_per_sqrt_s", "bias_walk", "deg/s/sqrt(s)"},
+    {"accel_noise_m_s2", "accel_noise", "m/s^2"},
+    {"accel_bandwidth_hz", "accel_bandwidth", "Hz"},
+    {"x_m", "x", "m"},
+    {"y_m", "y", "m"},
+    {"floor_counts", "floor", "counts"},
+    {"tape_counts", "tape", "counts"},
+};
+constexpr config::FileKind kPlantFile{"plant file", "docs/plant-file.md", kOldForms};
+
+void read_motor(Fields f, MotorConfig& m) {
+  m.resistance_ohm = f.quantity("resistance", "ohm", Range::positive, m.resistance_ohm);
+  m.inductance_h = f.quantity("inductance", "H", Range::positive, m.inductance_h);
+  m.ke_v_s_rad = f.quantity("ke", "V*s/rad", Range::positive, m.ke_v_s_rad);
+  m.kt_nm_a = f.quantity("kt", "N*m/A", Range::positive, m.kt_nm_a);
+  m.gear_ratio = f.number("gear_ratio", Range::positive, m.gear_ratio);
+  m.rotor_inertia_kg_m2 = f.quantity("rotor_inertia", "kg*m^2", Range::positive, m.rotor_inertia_kg_m2);
+  m.wheel_inertia_kg_m2 =
+      f.quantity("wheel_inertia", "kg*m^2", Range::non_negative, m.wheel_inertia_kg_m2);
+  m.viscous_nm_s_rad = f.quantity("viscous", "N*m*s/rad", Range::non_negative, m.viscous_nm_s_rad);
+  m.coulomb_nm = f.quantity("coulomb", "N*m", Range::non_negative, m.coulomb_nm);
+  m.stiction_nm = f.quantity("stiction", "N*m", Range::non_negative, m.stiction_nm);
+  m.diode_drop_v = f.quantity("diode_drop", "V", Range::non_negative, m.diode_drop_v);
+  f.finish();
 }
 
-void read_battery(YamlSection section, BatteryConfig& battery) {
-  section.read_positive("open_circuit_v", battery.open_circuit_v);
-  section.read_non_negative("internal_resistance_ohm", battery.internal_resistance_ohm);
-  section.read_non_negative("quiescent_current_a", battery.quiescent_current_a);
-  section.read_positive("adc_divider", battery.adc_divider);
-  section.finish();
+void read_battery(Fields f, BatteryConfig& b) {
+  b.open_circuit_v = f.quantity("open_circuit", "V", Range::positive, b.open_circuit_v);
+  b.internal_resistance_ohm =
+      f.quantity("internal_resistance", "ohm", Range::non_negative, b.internal_resistance_ohm);
+  b.quiescent_current_a = f.quantity("quiescent_current", "A", Range::non_negative, b.quiescent_current_a);
+  b.adc_divider = f.number("adc_divider", Range::positive, b.adc_divider);
+  f.finish();
 }
 
-void read_bemf(YamlSection section, BemfSenseConfig& bemf) {
-  section.read_positive("divider", bemf.divider);
-  section.read_non_negative("noise_counts", bemf.noise_counts);
-  section.read_non_negative("offset_counts_min", bemf.offset_counts_min);
-  section.read_non_negative("offset_counts_max", bemf.offset_counts_max);
-  section.read_non_negative("gain_spread", bemf.gain_spread);
-  section.read_fraction("glitch_probability", bemf.glitch_probability);
-  section.finish();
+void read_bemf(Fields f, BemfSenseConfig& b) {
+  b.divider = f.number("divider", Range::positive, b.divider);
+  b.noise_counts = f.quantity("noise", "counts", Range::non_negative, b.noise_counts);
+  b.offset_counts_min = f.quantity("offset_min", "counts", Range::non_negative, b.offset_counts_min);
+  b.offset_counts_max = f.quantity("offset_max", "counts", Range::non_negative, b.offset_counts_max);
+  b.gain_spread = f.number("gain_spread", Range::non_negative, b.gain_spread);
+  b.glitch_probability = f.number("glitch_probability", Range::fraction, b.glitch_probability);
+  f.finish();
 }
 
-void read_imu(YamlSection section, ImuConfig& imu) {
-  section.read_non_negative("gyro_noise_dps", imu.gyro_noise_dps);
-  section.read_non_negative("gyro_bias_dps", imu.gyro_bias_dps);
-  section.read_non_negative("bias_walk_dps_per_sqrt_s", imu.bias_walk_dps_per_sqrt_s);
-  section.read_non_negative("accel_noise_m_s2", imu.accel_noise_m_s2);
-  section.read_positive("accel_bandwidth_hz", imu.accel_bandwidth_hz);
-  const YAML::Node mounting = section.node("mounting");
-  if (mounting.IsDefined()) {
-    const auto bad = [&] {
-      section.fail(mounting, "imu.mounting must be a 3x3 matrix of -1, 0, 1",
-                   "write three rows like [[1, 0, 0], [0, 1, 0], [0, 0, 1]] (board = mounting * body)");
-    };
-    if (!mounting.IsSequence() || mounting.size() != 3) {
-      bad();
-    }
-    for (std::size_t row = 0; row < 3; ++row) {
-      if (!mounting[row].IsSequence() || mounting[row].size() != 3) {
-        bad();
-      }
-      for (std::size_t col = 0; col < 3; ++col) {
-        try {
-          imu.mounting[row][col] = mounting[row][col].as<double>();
-        } catch (const YAML::Exception&) {
-          bad();
-        }
-      }
-    }
+void read_mounting(Fields& f, ImuConfig& imu) {
+  const auto rows = f.number_rows("mounting");
+  if (!rows) return;
+  const bool three_by_three =
+      rows->size() == 3 && std::all_of(rows->begin(), rows->end(), [](const auto& row) { return row.size() == 3; });
+  if (!three_by_three) {
+    f.fail("mounting", "must be a 3x3 matrix of -1, 0, 1; write three rows like [[1, 0, 0], [0, 1, 0], "
+                       "[0, 0, 1]] (board = mounting * body)");
   }
-  section.finish();
+  for (std::size_t row = 0; row < 3; ++row) {
+    for (std::size_t col = 0; col < 3; ++col) imu.mounting[row][col] = (*rows)[row][col];
+  }
 }
 
-void read_chassis(YamlSection section, ChassisConfig& chassis) {
-  section.require({"kind"});
-  chassis.kind = section.read_word("kind", {"differential", "mecanum"}) == 0 ? DriveKind::kDifferential
-                                                                            : DriveKind::kMecanum;
-  section.read_positive("mass_kg", chassis.mass_kg);
-  section.read_positive("length_m", chassis.length_m);
-  section.read_positive("width_m", chassis.width_m);
-  section.read_positive("wheel_radius_m", chassis.wheel_radius_m);
-  section.read_positive("wheelbase_m", chassis.wheelbase_m);
-  section.read_positive("track_width_m", chassis.track_width_m);
-  section.read_positive("friction_coefficient", chassis.friction_coefficient);
-  section.read_positive("slip_speed_m_s", chassis.slip_speed_m_s);
-  section.read_fraction("drive_load_fraction", chassis.drive_load_fraction);
-  section.read_number("caster_x_m", chassis.caster_x_m);
-  section.read_non_negative("caster_rolling_coefficient", chassis.caster_rolling_coefficient);
-  section.read_bool("on_stand", chassis.on_stand);
-  section.finish();
+void read_imu(Fields f, ImuConfig& imu) {
+  imu.gyro_noise_dps = f.quantity("gyro_noise", "deg/s", Range::non_negative, imu.gyro_noise_dps);
+  imu.gyro_bias_dps = f.quantity("gyro_bias", "deg/s", Range::non_negative, imu.gyro_bias_dps);
+  imu.bias_walk_dps_per_sqrt_s =
+      f.quantity("bias_walk", "deg/s/sqrt(s)", Range::non_negative, imu.bias_walk_dps_per_sqrt_s);
+  imu.accel_noise_m_s2 = f.quantity("accel_noise", "m/s^2", Range::non_negative, imu.accel_noise_m_s2);
+  imu.accel_bandwidth_hz = f.quantity("accel_bandwidth", "Hz", Range::positive, imu.accel_bandwidth_hz);
+  read_mounting(f, imu);
+  f.finish();
 }
 
-void read_wiring(YamlSection& root, PlantConfig& config) {
-  std::vector<YamlSection> entries = root.list("wiring");
+void read_chassis(Fields f, ChassisConfig& c) {
+  c.kind = f.choice("kind", {"differential", "mecanum"}) == "differential" ? DriveKind::kDifferential
+                                                                           : DriveKind::kMecanum;
+  c.mass_kg = f.quantity("mass", "kg", Range::positive, c.mass_kg);
+  c.length_m = f.quantity("length", "m", Range::positive, c.length_m);
+  c.width_m = f.quantity("width", "m", Range::positive, c.width_m);
+  c.wheel_radius_m = f.quantity("wheel_radius", "m", Range::positive, c.wheel_radius_m);
+  c.wheelbase_m = f.quantity("wheelbase", "m", Range::positive, c.wheelbase_m);
+  c.track_width_m = f.quantity("track_width", "m", Range::positive, c.track_width_m);
+  c.friction_coefficient = f.number("friction_coefficient", Range::positive, c.friction_coefficient);
+  c.slip_speed_m_s = f.quantity("slip_speed", "m/s", Range::positive, c.slip_speed_m_s);
+  c.drive_load_fraction = f.number("drive_load_fraction", Range::fraction, c.drive_load_fraction);
+  c.caster_x_m = f.quantity("caster_x", "m", Range::any, c.caster_x_m);
+  c.caster_rolling_coefficient =
+      f.number("caster_rolling_coefficient", Range::non_negative, c.caster_rolling_coefficient);
+  c.on_stand = f.boolean("on_stand", c.on_stand);
+  f.finish();
+}
+
+std::uint8_t index_of(const std::string& word, std::span<const char* const> words) {
+  return static_cast<std::uint8_t>(std::find(words.begin(), words.end(), word) - words.begin());
+}
+
+void read_wiring(Fields& root, PlantConfig& config) {
+  std::vector<Fields> entries = root.items("wiring");
   if (entries.empty()) {
     config.wiring = default_wiring(config.chassis.kind);
     return;
   }
   const bool differential = config.chassis.kind == DriveKind::kDifferential;
+  const std::span<const char* const> names = differential ? std::span<const char* const>(kDifferentialWheels)
+                                                          : std::span<const char* const>(kMecanumWheels);
   std::array<bool, kMaxWheels> wheel_taken{};
-  for (YamlSection& entry : entries) {
-    entry.require({"port", "wheel"});
-    std::uint32_t port = 0;
-    entry.read_uint("port", port, 0, firmware::kMotorPorts - 1U);
+  for (Fields& entry : entries) {
+    const auto port = static_cast<std::size_t>(entry.integer("port", 0, firmware::kMotorPorts - 1));
     if (config.wiring[port].connected) {
-      entry.fail(entry.node("port"), "port " + std::to_string(port) + " is wired twice",
-                 "give each port one wiring entry");
+      entry.fail("port", "port " + std::to_string(port) + " is wired twice; give each port one wiring entry");
     }
-    const int wheel = differential ? entry.read_word("wheel", {"left", "right"})
-                                   : entry.read_word("wheel", {"front_left", "front_right", "back_left",
-                                                               "back_right"});
-    const auto wheel_index = static_cast<std::uint8_t>(wheel);
+    const std::string wheel = differential
+                                  ? entry.choice("wheel", {"left", "right"})
+                                  : entry.choice("wheel", {"front_left", "front_right", "back_left", "back_right"});
+    const std::uint8_t wheel_index = index_of(wheel, names);
     if (wheel_taken[wheel_index]) {
-      entry.fail(entry.node("wheel"),
-                 std::string("wheel ") + (differential ? kDifferentialWheels : kMecanumWheels)[wheel_index] +
-                     " is driven by two ports",
-                 "wire each wheel to exactly one port");
+      entry.fail("wheel", "wheel " + wheel + " is driven by two ports; wire each wheel to exactly one port");
     }
     wheel_taken[wheel_index] = true;
-    const int polarity = entry.read_word("polarity", {"normal", "reversed"});
-    config.wiring[port] = {true, wheel_index, polarity == 1 ? -1 : 1};
+    const bool reversed = entry.choice("polarity", {"normal", "reversed"}, std::string("normal")) == "reversed";
+    config.wiring[port] = {true, wheel_index, reversed ? -1 : 1};
     entry.finish();
   }
 }
 
-void read_sensors(YamlSection& root, PlantConfig& config) {
-  for (YamlSection& entry : root.list("analog_sensors")) {
-    entry.require({"channel", "kind"});
+void read_sensors(Fields& root, PlantConfig& config) {
+  for (Fields& entry : root.items("analog_sensors")) {
     AnalogSensorConfig sensor;
-    std::uint32_t channel = 0;
-    entry.read_uint("channel", channel, 0, 255);
-    sensor.channel = static_cast<std::uint8_t>(channel);
-    entry.read_word("kind", {"reflectance"});
-    entry.read_number("x_m", sensor.x_m);
-    entry.read_number("y_m", sensor.y_m);
-    entry.read_non_negative("floor_counts", sensor.floor_counts);
-    entry.read_non_negative("tape_counts", sensor.tape_counts);
-    entry.read_non_negative("noise_counts", sensor.noise_counts);
+    sensor.channel = static_cast<std::uint8_t>(entry.integer("channel", 0, 255));
+    (void)entry.choice("kind", {"reflectance"});
+    sensor.x_m = entry.quantity("x", "m", Range::any, sensor.x_m);
+    sensor.y_m = entry.quantity("y", "m", Range::any, sensor.y_m);
+    sensor.floor_counts = entry.quantity("floor", "counts", Range::non_negative, sensor.floor_counts);
+    sensor.tape_counts = entry.quantity("tape", "counts", Range::non_negative, sensor.tape_counts);
+    sensor.noise_counts = entry.quantity("noise", "counts", Range::non_negative, sensor.noise_counts);
     entry.finish();
     config.analog_sensors.push_back(sensor);
   }
-  for (YamlSection& entry : root.list("digital_sensors")) {
-    entry.require({"channel", "kind"});
+  for (Fields& entry : root.items("digital_sensors")) {
     DigitalSensorConfig sensor;
-    std::uint32_t channel = 0;
-    entry.read_uint("channel", channel, 0, 255);
-    sensor.channel = static_cast<std::uint8_t>(channel);
-    entry.read_word("kind", {"front_bumper"});
+    sensor.channel = static_cast<std::uint8_t>(entry.integer("channel", 0, 255));
+    (void)entry.choice("kind", {"front_bumper"});
     entry.finish();
     config.digital_sensors.push_back(sensor);
   }
@@ -184,20 +218,20 @@ void validate_values(const PlantConfig& config) {
     invalid(config,
             "chassis sizes above 2 m, a wheel radius above 0.25 m or a mass above 50 kg are outside the small "
             "mobile robots this plant simulates",
-            "give the chassis in metres and kilograms (e.g. width_m: 0.20, mass_kg: 2.0)");
+            "give the chassis of a small robot (e.g. width: 0.20 m, mass: 2.0 kg)");
   }
   if (c.length_m < 0.05 || c.width_m < 0.05) {
-    invalid(config, "chassis length_m and width_m must be at least 0.05 m",
+    invalid(config, "chassis length and width must be at least 0.05 m",
             "Box2D's 1 cm contact skin needs a body of a few centimetres at least");
   }
   if (c.kind == DriveKind::kDifferential && !(c.drive_load_fraction > 0.0 && c.drive_load_fraction <= 1.0)) {
     invalid(config, "chassis.drive_load_fraction must be in (0, 1]", "give the driven wheels' share of the weight");
   }
   if (config.physics_step_us < 100 || config.physics_step_us > 1000) {
-    invalid(config, "physics_step_us must be in [100, 1000]", "Box2D runs at 1 kHz or finer");
+    invalid(config, "physics_step must be 100 to 1000 us", "Box2D runs at 1 kHz or finer");
   }
   if (config.bemf.offset_counts_min > config.bemf.offset_counts_max) {
-    invalid(config, "bemf_sense.offset_counts_min exceeds offset_counts_max", "swap them");
+    invalid(config, "bemf_sense.offset_min exceeds offset_max", "swap them");
   }
   if (config.bemf.gain_spread > 0.2) {
     invalid(config, "bemf_sense.gain_spread above 0.2 is not a plausible divider tolerance",
@@ -265,10 +299,10 @@ void validate_stability(const PlantConfig& config) {
   }
   if (step_s > 0.5 * tau_s) {
     invalid(config,
-            "physics_step_us " + std::to_string(config.physics_step_us) + " is too coarse for this plant (fastest " +
+            "physics_step " + std::to_string(config.physics_step_us) + " us is too coarse for this plant (fastest " +
                 "coupled time constant " + std::to_string(tau_s * 1e3) + " ms)",
-            "lower physics_step_us to at most " + std::to_string(static_cast<long>(0.5 * tau_s * 1e6)) +
-                ", or raise chassis.slip_speed_m_s, mass_kg or the motor inertia");
+            "lower physics_step to at most " + std::to_string(static_cast<long>(0.5 * tau_s * 1e6)) +
+                " us, or raise chassis.slip_speed, mass or the motor inertia");
   }
 }
 
@@ -292,10 +326,11 @@ void validate_plant_config(const PlantConfig& config) {
 }
 
 PlantConfig load_plant_config(const std::string& path) {
-  YamlSection root(load_yaml_file(path), path, "");
+  Fields root = Fields::load(path, kPlantFile);
   PlantConfig config;
   config.source = path;
-  root.read_uint("physics_step_us", config.physics_step_us, 100, 1000);
+  config.physics_step_us = static_cast<std::uint32_t>(
+      root.whole_quantity("physics_step", "us", 100, 1000, config.physics_step_us));
   read_chassis(root.child("chassis"), config.chassis);
   read_motor(root.child("motor"), config.motor);
   read_battery(root.child("battery"), config.battery);
@@ -303,7 +338,7 @@ PlantConfig load_plant_config(const std::string& path) {
   read_imu(root.child("imu"), config.imu);
   read_wiring(root, config);
   read_sensors(root, config);
-  const std::string map_path = root.read_string("map", false);
+  const std::string map_path = root.text("map", std::string());
   root.finish();
   if (!map_path.empty()) {
     const std::string map_file =
@@ -312,17 +347,16 @@ PlantConfig load_plant_config(const std::string& path) {
     std::error_code error;
     if (!std::filesystem::is_regular_file(map_file, error)) {
       const bool directory = std::filesystem::is_directory(map_file, error);
-      root.fail(root.node("map"),
-                "map '" + map_path + "' resolves to " + map_file + ", which " +
-                    (directory ? "is a directory, not a map file" : "is not a file that exists"),
-                "Give the map file's path, relative to this plant file");
+      root.fail("map", "'" + map_path + "' resolves to " + map_file + ", which " +
+                           (directory ? "is a directory, not a map file" : "is not a file that exists") +
+                           "; give the map file's path, relative to this plant file");
     }
     config.map = load_map_config(map_file);
   }
   try {
     validate_plant_config(config);
   } catch (const std::invalid_argument& error) {
-    throw std::runtime_error(error.what());
+    throw config::FileError(error.what());
   }
   return config;
 }

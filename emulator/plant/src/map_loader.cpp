@@ -1,71 +1,80 @@
+#include "hil/config/fields.hpp"
 #include "hil/emulator/plant/map.hpp"
-
-#include "yaml_section.hpp"
 
 namespace hil::emulator::plant {
 namespace {
 
-void read_start(YamlSection section, MapConfig& map) {
-  section.read_number("x_m", map.start.x_m);
-  section.read_number("y_m", map.start.y_m);
-  section.read_angle_deg("heading_deg", map.start_heading_rad);
-  section.finish();
+using config::Fields;
+using config::Range;
+
+// The keys whose name carried the unit before values did, and the unit their numbers were in.
+constexpr config::OldForm kOldForms[] = {
+    {"x_m", "x", "m"},           {"y_m", "y", "m"},           {"heading_deg", "heading", "deg"},
+    {"from_m", "from", "m"},     {"to_m", "to", "m"},         {"center_m", "center", "m"},
+    {"size_m", "size", "m"},     {"angle_deg", "angle", "deg"}, {"min_m", "min", "m"},
+    {"max_m", "max", "m"},       {"width_m", "width", "m"},
+};
+constexpr config::FileKind kMapFile{"map file", "docs/plant-file.md", kOldForms};
+
+Point2 point(Fields& f, const std::string& key) {
+  const std::vector<double> xy = f.quantities(key, "m", 2);
+  return {xy[0], xy[1]};
 }
 
-WallSegment read_wall(YamlSection& section) {
-  section.require({"from_m", "to_m"});
-  WallSegment wall;
-  section.read_point("from_m", wall.from.x_m, wall.from.y_m);
-  section.read_point("to_m", wall.to.x_m, wall.to.y_m);
-  return wall;
+void read_start(Fields f, MapConfig& map) {
+  map.start.x_m = f.quantity("x", "m", Range::any, map.start.x_m);
+  map.start.y_m = f.quantity("y", "m", Range::any, map.start.y_m);
+  map.start_heading_rad = f.quantity("heading", "rad", Range::any, map.start_heading_rad);
+  f.finish();
 }
 
-BoxObstacle read_box(YamlSection& section) {
-  section.require({"center_m", "size_m"});
+WallSegment read_wall(Fields& f) { return {point(f, "from"), point(f, "to")}; }
+
+BoxObstacle read_box(Fields& f) {
   BoxObstacle box;
-  section.read_point("center_m", box.center.x_m, box.center.y_m);
-  section.read_point("size_m", box.length_x_m, box.width_y_m);
-  if (!(box.length_x_m > 0.0 && box.width_y_m > 0.0)) {
-    section.fail(section.node("size_m"), "a box needs a positive size", "give size_m as [length_x, width_y] > 0");
+  box.center = point(f, "center");
+  const Point2 size = point(f, "size");
+  if (!(size.x_m > 0.0 && size.y_m > 0.0)) {
+    f.fail("size", "a box needs a positive size; give it as [length_x, width_y], both > 0");
   }
-  section.read_angle_deg("angle_deg", box.angle_rad);
+  box.length_x_m = size.x_m;
+  box.width_y_m = size.y_m;
+  box.angle_rad = f.quantity("angle", "rad", Range::any, box.angle_rad);
   return box;
 }
 
-FrictionPatch read_patch(YamlSection& section) {
-  section.require({"min_m", "max_m", "friction_scale"});
+FrictionPatch read_patch(Fields& f) {
   FrictionPatch patch;
-  section.read_point("min_m", patch.min.x_m, patch.min.y_m);
-  section.read_point("max_m", patch.max.x_m, patch.max.y_m);
+  patch.min = point(f, "min");
+  patch.max = point(f, "max");
   if (!(patch.min.x_m < patch.max.x_m && patch.min.y_m < patch.max.y_m)) {
-    section.fail(section.node("max_m"), "max_m must lie above and right of min_m",
-                 "give the lower-left corner as min_m and the upper-right as max_m");
+    f.fail("max", "must lie above and right of min; give the lower-left corner as min and the "
+                  "upper-right as max");
   }
-  section.read_fraction("friction_scale", patch.friction_scale);
+  patch.friction_scale = f.number("friction_scale", Range::fraction);
   return patch;
 }
 
-TapeLine read_tape(YamlSection& section) {
-  section.require({"from_m", "to_m", "width_m"});
+TapeLine read_tape(Fields& f) {
   TapeLine line;
-  section.read_point("from_m", line.from.x_m, line.from.y_m);
-  section.read_point("to_m", line.to.x_m, line.to.y_m);
-  section.read_positive("width_m", line.width_m);
+  line.from = point(f, "from");
+  line.to = point(f, "to");
+  line.width_m = f.quantity("width", "m", Range::positive);
   return line;
 }
 
 template <typename Item, typename Reader>
-void read_list(YamlSection& root, const char* key, std::vector<Item>& out, Reader reader) {
-  for (YamlSection& section : root.list(key)) {
-    out.push_back(reader(section));
-    section.finish();
+void read_list(Fields& root, const char* key, std::vector<Item>& out, Reader reader) {
+  for (Fields& entry : root.items(key)) {
+    out.push_back(reader(entry));
+    entry.finish();
   }
 }
 
 }  // namespace
 
 MapConfig load_map_config(const std::string& path) {
-  YamlSection root(load_yaml_file(path), path, "");
+  Fields root = Fields::load(path, kMapFile);
   MapConfig map;
   read_start(root.child("start"), map);
   read_list(root, "walls", map.walls, read_wall);

@@ -110,6 +110,12 @@ TEST(Fields, AnOldFormKeyIsRefusedWithItsReplacementLine) {
               read(walls);
             }),
             "t.yaml:2:3: 'from_m' is the old form; write 'from: [0.0 m, 1.2 m]'");
+  // A required key written in the old form is that mistake, not a missing key.
+  EXPECT_EQ(error_of("walls:\n  - {from_m: [0.5, 1]}\n",
+                     [](Fields& r) { (void)r.items("walls").front().quantities("from", "m", 2); }),
+            "t.yaml:2:6: 'from_m' is the old form; write 'from: [0.5 m, 1 m]'");
+  EXPECT_EQ(error_of("radius_m: 2\n", [](Fields& r) { (void)r.quantity("wheel_radius", "m", Range::positive); }),
+            "t.yaml:1:1: missing required key 'wheel_radius'; add it (see docs/test-file.md)");
   // Only where the new key is one this mapping reads: elsewhere it is just unknown.
   EXPECT_NE(error_of("from_m: [0, 0]\n", [](Fields& r) { r.finish(); }).find("unknown key 'from_m'"),
             std::string::npos);

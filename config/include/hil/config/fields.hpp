@@ -151,6 +151,8 @@ class Fields {
   [[nodiscard]] std::string documented(const std::string& key) const;
   [[nodiscard]] std::string location(Position at) const;
   [[nodiscard]] std::string unknown_key_problem(const std::string& key) const;
+  [[nodiscard]] std::string old_form_problem(const OldForm& old) const;
+  [[noreturn]] void fail_missing(const std::string& key) const;
   void use(const std::string& key, const std::string& doc_key);
 
   std::shared_ptr<File> file_;

@@ -1,44 +1,44 @@
 # A mecanum robot matching the real figures of docs/firmware-reference.md (wheel radius
 # 37.5 mm, about 0.0031 rad/s per BEMF count, about 1400 counts at 85 % PWM). Every key, unit and
 # default, and where each number comes from: docs/plant-file.md.
-physics_step_us: 1000
+physics_step: 1000 us
 map: ../maps/arena.yaml
 chassis:
   kind: mecanum
-  mass_kg: 2.0
-  length_m: 0.22
-  width_m: 0.20
-  wheel_radius_m: 0.0375
-  wheelbase_m: 0.16
-  track_width_m: 0.18
+  mass: 2.0 kg
+  length: 0.22 m
+  width: 0.20 m
+  wheel_radius: 0.0375 m
+  wheelbase: 0.16 m
+  track_width: 0.18 m
   friction_coefficient: 0.9
-  slip_speed_m_s: 0.05
+  slip_speed: 0.05 m/s
 motor:
-  resistance_ohm: 8.0
-  inductance_h: 0.002
-  ke_v_s_rad: 0.01135
-  kt_nm_a: 0.01135
+  resistance: 8.0 ohm
+  inductance: 0.002 H
+  ke: 0.01135 V*s/rad
+  kt: 0.01135 N*m/A
   gear_ratio: 50
-  rotor_inertia_kg_m2: 1.0e-6
-  wheel_inertia_kg_m2: 5.0e-5
-  viscous_nm_s_rad: 0.0460
-  coulomb_nm: 0.0266
-  stiction_nm: 0.032
+  rotor_inertia: 1.0e-6 kg*m^2
+  wheel_inertia: 5.0e-5 kg*m^2
+  viscous: 0.0460 N*m*s/rad
+  coulomb: 0.0266 N*m
+  stiction: 0.032 N*m
 battery:
-  open_circuit_v: 7.6
-  internal_resistance_ohm: 0.12
-  quiescent_current_a: 0.25
+  open_circuit: 7.6 V
+  internal_resistance: 0.12 ohm
+  quiescent_current: 0.25 A
   adc_divider: 4.0
 bemf_sense:
   divider: 2.18
-  noise_counts: 2.0
-  offset_counts_min: 20
-  offset_counts_max: 40
+  noise: 2.0 counts
+  offset_min: 20 counts
+  offset_max: 40 counts
   gain_spread: 0.02
 imu:
-  gyro_noise_dps: 0.05
-  gyro_bias_dps: 0.1
-  bias_walk_dps_per_sqrt_s: 0.005
+  gyro_noise: 0.05 deg/s
+  gyro_bias: 0.1 deg/s
+  bias_walk: 0.005 deg/s/sqrt(s)
   mounting: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
 wiring:
   - {port: 0, wheel: front_left, polarity: normal}
@@ -46,6 +46,6 @@ wiring:
   - {port: 2, wheel: back_left, polarity: normal}
   - {port: 3, wheel: back_right, polarity: normal}
 analog_sensors:
-  - {channel: 0, kind: reflectance, x_m: 0.10, y_m: 0.0, floor_counts: 200, tape_counts: 3500, noise_counts: 10}
+  - {channel: 0, kind: reflectance, x: 0.10 m, y: 0.0 m, floor: 200 counts, tape: 3500 counts, noise: 10 counts}
 digital_sensors:
   - {channel: 0, kind: front_bumper}

@@ -46,7 +46,7 @@ inline std::filesystem::path write_larger_wheel_plant(const std::filesystem::pat
     EXPECT_NE(at, std::string::npos) << from << " is no longer in fixtures/plants/mecanum.yaml";
     if (at != std::string::npos) plant.replace(at, from.size(), to);
   };
-  replace("wheel_radius_m: 0.0375", "wheel_radius_m: 0.040");
+  replace("wheel_radius: 0.0375 m", "wheel_radius: 0.040 m");
   replace("map: ../maps/", "map: " + source_path("fixtures/maps/"));
   std::ofstream(file) << plant;
   return file;

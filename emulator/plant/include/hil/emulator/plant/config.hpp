@@ -123,8 +123,8 @@ std::uint8_t wheel_count(DriveKind kind);
 // Port i drives wheel i with normal polarity, for every wheel of the kind; other ports open.
 std::array<PortWiring, firmware::kMotorPorts> default_wiring(DriveKind kind);
 
-// Throws std::runtime_error naming file:line and the fix for a bad, mistyped or unknown key, and
-// for parameter sets the integrator cannot step stably.
+// Throws hil::config::FileError naming file:line and the fix for a bad, mistyped or unknown key
+// (values carry units, docs/units.md), and for parameter sets the integrator cannot step stably.
 PlantConfig load_plant_config(const std::string& path);
 
 // The same checks load_plant_config applies, for configurations built in code.

@@ -48,7 +48,7 @@ struct MapConfig {
   double start_heading_rad = 0.0;
 };
 
-// Throws std::runtime_error naming file:line and the fix for a missing, mistyped or unknown key.
+// Throws hil::config::FileError naming file:line and the fix for a missing, mistyped or unknown key.
 MapConfig load_map_config(const std::string& path);
 
 }  // namespace hil::emulator::plant
