@@ -4,7 +4,6 @@
 # the order ci/layers.txt declares and ci/check-includes enforces.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(yaml-cpp REQUIRED)
 
 # hil_bench_part(<target> [PUBLIC <target>...] [PRIVATE <target>...])
 # What every part's library shares: the public headers of its include/, its src/ private to it,

@@ -16,9 +16,8 @@ add_library(hil_bench_scenario STATIC
   src/suite.cpp
   src/wheel_pattern.cpp
   src/wiring_parse.cpp
-  src/yaml_fields.cpp
 )
 add_library(hil::bench_scenario ALIAS hil_bench_scenario)
 hil_bench_part(hil_bench_scenario
-  PUBLIC hil::bench_trace hil::bench_faults hil::stack hil::emulator
-  PRIVATE hil::bench_session hil::stack_config hil::transport hil::protocol yaml-cpp)
+  PUBLIC hil::bench_trace hil::bench_faults hil::stack hil::emulator hil::config
+  PRIVATE hil::bench_session hil::stack_config hil::transport hil::protocol)

@@ -32,8 +32,8 @@ stack::TerminationReason parse_reason(Fields& fields, const std::string& key) {
 
 Bounds parse_time_bounds(Fields& fields) {
   Bounds bounds;
-  if (fields.has("min")) bounds.min = fields.quantity("min", Unit::time, Range::non_negative);
-  if (fields.has("max")) bounds.max = fields.quantity("max", Unit::time, Range::non_negative);
+  if (fields.has("min")) bounds.min = fields.quantity("min", "s", Range::non_negative);
+  if (fields.has("max")) bounds.max = fields.quantity("max", "s", Range::non_negative);
   fields.accept("min");
   fields.accept("max");
   if (bounds.min && bounds.max && *bounds.min > *bounds.max) {
@@ -58,17 +58,12 @@ Bounds parse_count_bounds(Fields& fields) {
 }
 
 std::vector<FirmwareFlag> parse_flag_list(Fields& fields, const std::string& key) {
-  const YAML::Node list = fields.node(key);
   std::vector<FirmwareFlag> out;
-  if (!list.IsDefined() || list.IsNull()) return out;
-  if (!list.IsSequence()) fields.fail(key, "must be a list of flag names, e.g. [link_watchdog_tripped]");
-  for (const YAML::Node& item : list) {
-    const std::string name = item.IsScalar() ? item.Scalar() : std::string();
-    const std::optional<FirmwareFlag> flag = firmware_flag(name);
+  for (const config::ListText& item : fields.texts(key)) {
+    const std::optional<FirmwareFlag> flag = firmware_flag(item.text);
     if (!flag) {
-      fields.fail_at(item.Mark(), fields.full(key) + ": '" + name +
-                                      "' is not a firmware flag; use one of " +
-                                      firmware_flag_names_text());
+      fields.fail_at(item.at, fields.full(key) + ": '" + item.text +
+                                  "' is not a firmware flag; use one of " + firmware_flag_names_text());
     }
     out.push_back(*flag);
   }
@@ -77,11 +72,11 @@ std::vector<FirmwareFlag> parse_flag_list(Fields& fields, const std::string& key
 
 PoseExpectation parse_pose(Fields& pose) {
   PoseExpectation out;
-  out.x_m = pose.quantity("x", Unit::length, Range::any);
-  out.y_m = pose.quantity("y", Unit::length, Range::any);
-  out.heading_rad = pose.quantity("heading", Unit::angle, Range::any);
-  out.position_tolerance_m = pose.quantity("position_tolerance", Unit::length, Range::positive);
-  out.heading_tolerance_rad = pose.quantity("heading_tolerance", Unit::angle, Range::positive);
+  out.x_m = pose.quantity("x", "m", Range::any);
+  out.y_m = pose.quantity("y", "m", Range::any);
+  out.heading_rad = pose.quantity("heading", "rad", Range::any);
+  out.position_tolerance_m = pose.quantity("position_tolerance", "m", Range::positive);
+  out.heading_tolerance_rad = pose.quantity("heading_tolerance", "rad", Range::positive);
   pose.finish();
   return out;
 }
@@ -91,12 +86,12 @@ PoseExpectation parse_pose(Fields& pose) {
 struct BandKey {
   const char* key;
   trace::SampleField field;
-  std::optional<Unit> unit;
+  std::optional<std::string_view> unit;
 };
 constexpr BandKey kBandKeys[] = {
-    {"truth_x", trace::SampleField::kTruthX, Unit::length},
-    {"truth_y", trace::SampleField::kTruthY, Unit::length},
-    {"truth_heading", trace::SampleField::kTruthHeading, Unit::angle},
+    {"truth_x", trace::SampleField::kTruthX, "m"},
+    {"truth_y", trace::SampleField::kTruthY, "m"},
+    {"truth_heading", trace::SampleField::kTruthHeading, "rad"},
     {"wheel_speed_rad_s", trace::SampleField::kWheelSpeed, std::nullopt},
     {"port_target_counts", trace::SampleField::kPortTarget, std::nullopt},
     {"port_bemf_counts", trace::SampleField::kPortBemf, std::nullopt},
@@ -115,7 +110,7 @@ std::optional<RecordingComparison> parse_compare(Fields& root) {
     compare.accept("recording");
   }
   out.time_shift_us = static_cast<std::uint64_t>(
-      std::llround(compare.quantity("time_shift", Unit::time, Range::non_negative, 0.0) * 1e6));
+      std::llround(compare.quantity("time_shift", "s", Range::non_negative, 0.0) * 1e6));
   Fields bands = compare.child("bands");
   for (const BandKey& band : kBandKeys) {
     if (!bands.has(band.key)) {
@@ -188,11 +183,11 @@ Expectations parse_expectations(Fields& root) {
   Fields odometry = expect.child("odometry_error");
   if (odometry.has("position")) {
     out.odometry_error.emplace().position_m =
-        odometry.quantity("position", Unit::length, Range::positive);
+        odometry.quantity("position", "m", Range::positive);
   }
   if (odometry.has("heading")) {
     if (!out.odometry_error) out.odometry_error.emplace();
-    out.odometry_error->heading_rad = odometry.quantity("heading", Unit::angle, Range::positive);
+    out.odometry_error->heading_rad = odometry.quantity("heading", "rad", Range::positive);
   }
   odometry.accept("position");
   odometry.accept("heading");

@@ -129,15 +129,15 @@ f::FaultEntry parse_entry(Fields& e) {
   }
   if (e.has("at_step")) {
     entry.start.step = e.text("at_step");
-    entry.start.offset_us = to_us(e.quantity("offset", Unit::time, Range::non_negative, 0.0));
+    entry.start.offset_us = to_us(e.quantity("offset", "s", Range::non_negative, 0.0));
   } else {
-    entry.start.offset_us = to_us(e.quantity("at", Unit::time, Range::non_negative, 0.0));
+    entry.start.offset_us = to_us(e.quantity("at", "s", Range::non_negative, 0.0));
     if (e.has("offset")) e.fail("offset", "only goes with 'at_step'; add the offset to 'at' instead");
   }
   e.accept("at");
   e.accept("at_step");
   e.accept("offset");
-  if (e.has("duration")) entry.duration_us = to_us(e.quantity("duration", Unit::time, Range::non_negative));
+  if (e.has("duration")) entry.duration_us = to_us(e.quantity("duration", "s", Range::non_negative));
   e.accept("duration");
   accept_every_parameter(e);
   return entry;

@@ -37,10 +37,9 @@ std::string single_kind(Fields& fields, const char* const (&kinds)[N], const cha
   if (found.empty()) {
     std::string listed;
     for (const char* kind : kinds) listed += (listed.empty() ? "" : ", ") + std::string(kind);
-    for (const auto& entry : fields.yaml()) {
-      const std::string key = fields.key_text(entry.first);
+    for (const std::string& key : fields.keys()) {
       if (key != "expect" && key != "timeout") {
-        fields.fail_at(entry.first.Mark(), "'" + key + "' is not a " + what + "; write one of " + listed);
+        fields.fail_at_key(key, "'" + key + "' is not a " + what + "; write one of " + listed);
       }
     }
     fields.fail_here(std::string("no ") + what + " here; write one of " + listed);
@@ -51,16 +50,12 @@ std::string single_kind(Fields& fields, const char* const (&kinds)[N], const cha
 stack::Condition parse_condition(Fields& fields);
 
 std::vector<stack::Condition> parse_condition_list(Fields& fields, const std::string& kind) {
-  const YAML::Node list = fields.node(kind);
-  if (!list.IsSequence() || list.size() == 0) {
+  std::vector<Fields> items = fields.items_as(kind, "condition");
+  if (items.empty()) {
     fields.fail(kind, "must be a list of conditions, e.g. [{after: 2 s}, {after_cm: 20}]");
   }
   std::vector<stack::Condition> out;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    Fields item(list[i], fields.file(), fields.accepted(),
-                fields.full(kind) + "[" + std::to_string(i) + "]", "condition");
-    out.push_back(parse_condition(item));
-  }
+  for (Fields& item : items) out.push_back(parse_condition(item));
   return out;
 }
 
@@ -68,7 +63,7 @@ stack::Condition parse_condition(Fields& fields) {
   const std::string kind = single_kind(fields, kConditionKinds, "condition");
   std::optional<stack::Condition> condition;
   if (kind == "after") {
-    condition = dsl::after_seconds(fields.quantity(kind, Unit::time, Range::positive));
+    condition = dsl::after_seconds(fields.quantity(kind, "s", Range::positive));
   } else if (kind == "after_cm") {
     condition = dsl::after_cm(fields.number(kind, Range::positive));
   } else if (kind == "after_degrees") {
@@ -144,7 +139,7 @@ stack::Step build_turn(const std::string& kind, Fields& options) {
 
 stack::Step build_step(const std::string& kind, Fields& options) {
   if (kind == "turn_left" || kind == "turn_right") return build_turn(kind, options);
-  if (kind == "wait") return dsl::wait_seconds(options.quantity("duration", Unit::time, Range::positive));
+  if (kind == "wait") return dsl::wait_seconds(options.quantity("duration", "s", Range::positive));
   if (kind == "wait_until") {
     options.accept("until");
     Fields until = options.child_as("until", "condition");
@@ -166,11 +161,11 @@ MissionStep parse_entry(Fields& entry, const Scenario& scenario) {
                                            "; fix the step's options (docs/scenario-file.md)");
                     }
                   }(),
-                  kind, {}, entry.line()};
+                  kind, {}, entry.position().line};
   options.finish();
   if (entry.has("timeout")) {
     out.step = stack::dsl::timeout(std::move(out.step),
-                                   entry.quantity("timeout", Unit::time, Range::positive));
+                                   entry.quantity("timeout", "s", Range::positive));
   }
   entry.accept("timeout");
   Fields expect = entry.child("expect");

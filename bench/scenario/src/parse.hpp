@@ -3,9 +3,12 @@
 #include <vector>
 
 #include "hil/bench/scenario/scenario.hpp"
-#include "yaml_fields.hpp"
+#include "hil/config/fields.hpp"
 
 namespace hil::bench::scenario::detail {
+
+using config::Fields;
+using config::Range;
 
 // The physical wheel names of a plant, in its wheel order (left, right / front_left ...).
 [[nodiscard]] std::vector<std::string> wheel_names(emulator::plant::DriveKind kind);

@@ -2,9 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "hil/emulator/plant/map.hpp"
 #include "hil/stack/robot_file.hpp"
@@ -16,7 +14,8 @@ namespace {
 
 using detail::Fields;
 using detail::Range;
-using detail::Unit;
+
+constexpr config::FileKind kScenarioFile{"scenario file", "docs/scenario-file.md", {}};
 
 std::string resolve(const std::string& base_dir, const std::string& path) {
   const std::filesystem::path p(path);
@@ -103,9 +102,9 @@ Scenario parse_root(Fields& root, const std::string& base_dir, const std::string
   parse_emulator(root, scenario);
   if (root.has("link")) scenario.link = parse_link(root);
   root.accept("link");
-  scenario.max_duration_s = root.quantity("max_duration", Unit::time, Range::positive, 30.0);
+  scenario.max_duration_s = root.quantity("max_duration", "s", Range::positive, 30.0);
   scenario.sample_period_us = static_cast<std::uint64_t>(
-      std::llround(root.quantity("sample_period", Unit::time, Range::positive, 0.02) * 1e6));
+      std::llround(root.quantity("sample_period", "s", Range::positive, 0.02) * 1e6));
   if (scenario.sample_period_us == 0) {
     root.fail("sample_period", "is below one microsecond; give e.g. 20 ms");
   }
@@ -120,34 +119,18 @@ Scenario parse_root(Fields& root, const std::string& base_dir, const std::string
 
 ScenarioFile parse_scenario_text(std::string_view yaml_text, const std::string& source_name,
                                  const std::string& base_dir, const std::string& name) {
-  YAML::Node document;
-  try {
-    document = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw ScenarioFileError(detail::location(source_name, e.mark) + ": not valid YAML: " + e.msg +
-                            "; check indentation and quoting");
-  }
-  if (!document.IsMap()) {
-    throw ScenarioFileError(source_name +
-                            ": a scenario file is a mapping with 'format: 1', 'robot', 'plant' "
-                            "and 'mission' keys (docs/scenario-file.md)");
-  }
-  auto accepted = std::make_shared<std::set<std::string>>();
-  Fields root(document, source_name, accepted);
+  Fields root = Fields::parse(yaml_text, source_name, kScenarioFile);
   ScenarioFile out{parse_root(root, base_dir, name), {}};
-  out.accepted_keys.assign(accepted->begin(), accepted->end());
+  out.accepted_keys = root.accepted_keys();
   return out;
 }
 
 ScenarioFile load_scenario_file(const std::string& path, const std::string& name) {
-  std::ifstream in(path);
-  if (!in) {
-    throw ScenarioFileError(path + ": cannot be read; check the path and its permissions");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
+  Fields root = Fields::load(path, kScenarioFile);
   const std::string base_dir = std::filesystem::path(path).parent_path().string();
-  return parse_scenario_text(text.str(), path, base_dir.empty() ? "." : base_dir, name);
+  ScenarioFile out{parse_root(root, base_dir.empty() ? "." : base_dir, name), {}};
+  out.accepted_keys = root.accepted_keys();
+  return out;
 }
 
 }  // namespace hil::bench::scenario

@@ -68,7 +68,7 @@ TEST(CompareKey, MistakesAreErrorsWithFileAndLine) {
   EXPECT_THAT(error_of("compare: {recording: rec}\n"),
               HasSubstr("s.yaml:9:10: compare.bands: give at least one band"));
   EXPECT_THAT(error_of("compare: {bands: {truth_x: 1 mm}}\n"),
-              HasSubstr("missing key 'compare.recording'"));
+              HasSubstr(":9:10: missing required key 'compare.recording'"));
   EXPECT_THAT(error_of("compare: {recording: rec, bands: {truth_x: 1}}\n"),
               HasSubstr("has no unit"));
   EXPECT_THAT(error_of("compare: {recording: rec, bands: {truth_z: 1 mm}}\n"),

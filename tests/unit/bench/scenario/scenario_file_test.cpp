@@ -53,7 +53,7 @@ TEST(ScenarioFile, EveryBundledScenarioLoads) {
 
 TEST(ScenarioFile, TypoedKeyNamesFileLineAndKey) {
   const std::string error = load_error(replaced(kValidMecanum, "max_duration:", "max_durration:"));
-  EXPECT_THAT(error, StartsWith("test.yaml:11:1: unknown key 'max_durration'"));
+  EXPECT_THAT(error, StartsWith("test.yaml:11:1: unknown key 'max_durration' (did you mean 'max_duration'?)"));
   EXPECT_THAT(error, HasSubstr("docs/scenario-file.md"));
 }
 
@@ -79,7 +79,7 @@ TEST(ScenarioFile, MissingUnitSaysWhichUnitsAreAccepted) {
 
 TEST(ScenarioFile, WrongUnitIsRejected) {
   const std::string error = load_error(replaced(kValidMecanum, "max_duration: 10 s", "max_duration: 10 cm"));
-  EXPECT_THAT(error, HasSubstr("unit 'cm' is not accepted here"));
+  EXPECT_THAT(error, HasSubstr("test.yaml:11:15: max_duration: '10 cm': unit 'cm' does not fit here (a time); use one of: s, ms, us"));
 }
 
 TEST(ScenarioFile, OutOfRangeValueIsRejectedByTheDsl) {
@@ -95,7 +95,7 @@ TEST(ScenarioFile, UnknownWheelNameIsAnUnknownKey) {
 
 TEST(ScenarioFile, BadDirectionWordListsTheChoices) {
   const std::string error = load_error(replaced(kValidMecanum, "front_left: forward", "front_left: ahead"));
-  EXPECT_THAT(error, HasSubstr("'ahead' is not one of forward, backward, still"));
+  EXPECT_THAT(error, HasSubstr("test.yaml:16:28: mission[0].expect.wheels.front_left: 'ahead' is not one of: forward, backward, still"));
 }
 
 TEST(ScenarioFile, StepWithoutGoalOrConditionIsRejected) {

@@ -2,22 +2,19 @@
 // Loads a scenario file (YAML, `format: 1`, reference in docs/scenario-file.md): the robot file,
 // the plant file, an optional map and wiring override, emulator settings, the link, the fault
 // timeline, the mission as DSL steps and the expectations. Paths are relative to the scenario
-// file. Unknown keys, missing units and bad values throw ScenarioFileError whose message starts
-// with file:line:column and says what to do: this is load time, where configuration errors are
-// exceptions.
-#include <stdexcept>
+// file. Unknown keys, missing units and bad values throw ScenarioFileError, the files' one error
+// hil::config::FileError, whose message starts with file:line:column and says what to do: this is
+// load time, where configuration errors are exceptions.
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "hil/bench/scenario/scenario.hpp"
+#include "hil/config/file_error.hpp"
 
 namespace hil::bench::scenario {
 
-class ScenarioFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using ScenarioFileError = config::FileError;
 
 inline constexpr int kScenarioFileFormat = 1;
 
