@@ -359,13 +359,18 @@ void Fields::fail_missing(const std::string& key) const {
             std::string(file_->kind.reference) + ")");
 }
 
-std::string Fields::unknown_key_problem(const std::string& key) const {
+std::optional<std::string> Fields::old_form_problem(const std::string& key) const {
   for (const OldForm& old : file_->kind.old_forms) {
     if (old.old_key == key &&
         std::find(used_.begin(), used_.end(), std::string(old.key)) != used_.end()) {
       return old_form_problem(old);
     }
   }
+  return std::nullopt;
+}
+
+std::string Fields::unknown_key_problem(const std::string& key) const {
+  if (std::optional<std::string> old = old_form_problem(key)) return *old;
   std::string problem = "unknown key '" + full(key) + "'";
   if (const std::optional<std::string> near = detail::nearest_key(key, used_)) {
     problem += " (did you mean '" + *near + "'?)";

@@ -81,20 +81,19 @@ PoseExpectation parse_pose(Fields& pose) {
   return out;
 }
 
-// The `compare.bands` keys: a pose band carries its unit in the value, the per-wheel and
-// per-port bands in the key (their columns' units).
+// The `compare.bands` keys, each tolerance in the unit of its trace column.
 struct BandKey {
   const char* key;
   trace::SampleField field;
-  std::optional<std::string_view> unit;
+  std::string_view unit;
 };
 constexpr BandKey kBandKeys[] = {
     {"truth_x", trace::SampleField::kTruthX, "m"},
     {"truth_y", trace::SampleField::kTruthY, "m"},
     {"truth_heading", trace::SampleField::kTruthHeading, "rad"},
-    {"wheel_speed_rad_s", trace::SampleField::kWheelSpeed, std::nullopt},
-    {"port_target_counts", trace::SampleField::kPortTarget, std::nullopt},
-    {"port_bemf_counts", trace::SampleField::kPortBemf, std::nullopt},
+    {"wheel_speed", trace::SampleField::kWheelSpeed, "rad/s"},
+    {"port_target", trace::SampleField::kPortTarget, "counts"},
+    {"port_bemf", trace::SampleField::kPortBemf, "counts"},
 };
 
 // Every key is recorded even when `compare` is absent, so the documentation test sees them.
@@ -117,8 +116,7 @@ std::optional<RecordingComparison> parse_compare(Fields& root) {
       bands.accept(band.key);
       continue;
     }
-    const double tolerance = band.unit ? bands.quantity(band.key, *band.unit, Range::non_negative)
-                                       : bands.number(band.key, Range::non_negative);
+    const double tolerance = bands.quantity(band.key, band.unit, Range::non_negative);
     out.bands.push_back({band.field, tolerance});
   }
   bands.finish();

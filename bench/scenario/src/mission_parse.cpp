@@ -12,9 +12,9 @@ namespace {
 
 namespace dsl = stack::dsl;
 
-constexpr const char* kConditionKinds[] = {"after",   "after_cm",     "after_degrees",
-                                           "digital", "analog_above", "analog_below",
-                                           "any",     "all",          "then"};
+constexpr const char* kConditionKinds[] = {"after",   "after_distance", "after_angle",
+                                           "digital", "analog_above",   "analog_below",
+                                           "any",     "all",            "then"};
 
 constexpr const char* kStepKinds[] = {"drive_forward", "drive_backward", "strafe_left",
                                       "strafe_right",  "drive_angle",    "turn_left",
@@ -38,9 +38,9 @@ std::string single_kind(Fields& fields, const char* const (&kinds)[N], const cha
     std::string listed;
     for (const char* kind : kinds) listed += (listed.empty() ? "" : ", ") + std::string(kind);
     for (const std::string& key : fields.keys()) {
-      if (key != "expect" && key != "timeout") {
-        fields.fail_at_key(key, "'" + key + "' is not a " + what + "; write one of " + listed);
-      }
+      if (key == "expect" || key == "timeout") continue;
+      const std::optional<std::string> old = fields.old_form_problem(key);
+      fields.fail_at_key(key, old ? *old : "'" + key + "' is not a " + what + "; write one of " + listed);
     }
     fields.fail_here(std::string("no ") + what + " here; write one of " + listed);
   }
@@ -52,7 +52,7 @@ stack::Condition parse_condition(Fields& fields);
 std::vector<stack::Condition> parse_condition_list(Fields& fields, const std::string& kind) {
   std::vector<Fields> items = fields.items_as(kind, "condition");
   if (items.empty()) {
-    fields.fail(kind, "must be a list of conditions, e.g. [{after: 2 s}, {after_cm: 20}]");
+    fields.fail(kind, "must be a list of conditions, e.g. [{after: 2 s}, {after_distance: 20 cm}]");
   }
   std::vector<stack::Condition> out;
   for (Fields& item : items) out.push_back(parse_condition(item));
@@ -64,10 +64,10 @@ stack::Condition parse_condition(Fields& fields) {
   std::optional<stack::Condition> condition;
   if (kind == "after") {
     condition = dsl::after_seconds(fields.quantity(kind, "s", Range::positive));
-  } else if (kind == "after_cm") {
-    condition = dsl::after_cm(fields.number(kind, Range::positive));
-  } else if (kind == "after_degrees") {
-    condition = dsl::after_degrees(fields.number(kind, Range::positive));
+  } else if (kind == "after_distance") {
+    condition = dsl::after_cm(fields.quantity(kind, "cm", Range::positive));
+  } else if (kind == "after_angle") {
+    condition = dsl::after_degrees(fields.quantity(kind, "deg", Range::positive));
   } else if (kind == "digital") {
     Fields input = fields.child(kind);
     const auto port = static_cast<std::uint8_t>(input.integer("port", 0, 15));
@@ -109,18 +109,19 @@ std::optional<stack::Condition> optional_until(Fields& options) {
 
 stack::Step build_drive(const std::string& kind, Fields& options) {
   dsl::DriveOptions drive;
-  if (options.has("cm")) drive.cm = options.number("cm", Range::positive);
-  options.accept("cm");
+  // The DSL counts in cm and degrees; reading in those units keeps every value as written.
+  if (options.has("distance")) drive.cm = options.quantity("distance", "cm", Range::positive);
+  options.accept("distance");
   drive.speed = options.number("speed", Range::unit_interval, 1.0);
   drive.until = optional_until(options);
-  if (options.has("heading_deg")) drive.heading_deg = options.number("heading_deg", Range::any);
-  options.accept("heading_deg");
+  if (options.has("heading")) drive.heading_deg = options.quantity("heading", "deg", Range::any);
+  options.accept("heading");
   drive.name = options.text("name", std::string());
   if (kind == "drive_angle") {
-    const double angle_deg = options.number("angle_deg", Range::any);
-    return dsl::drive_angle(angle_deg, std::move(drive));
+    const double direction_deg = options.quantity("direction", "deg", Range::any);
+    return dsl::drive_angle(direction_deg, std::move(drive));
   }
-  options.accept("angle_deg");
+  options.accept("direction");
   if (kind == "drive_forward") return dsl::drive_forward(std::move(drive));
   if (kind == "drive_backward") return dsl::drive_backward(std::move(drive));
   if (kind == "strafe_left") return dsl::strafe_left(std::move(drive));
@@ -129,8 +130,8 @@ stack::Step build_drive(const std::string& kind, Fields& options) {
 
 stack::Step build_turn(const std::string& kind, Fields& options) {
   dsl::TurnOptions turn;
-  if (options.has("degrees")) turn.degrees = options.number("degrees", Range::positive);
-  options.accept("degrees");
+  if (options.has("angle")) turn.degrees = options.quantity("angle", "deg", Range::positive);
+  options.accept("angle");
   turn.speed = options.number("speed", Range::unit_interval, 1.0);
   turn.until = optional_until(options);
   turn.name = options.text("name", std::string());
@@ -157,6 +158,7 @@ MissionStep parse_entry(Fields& entry, const Scenario& scenario) {
                     try {
                       return build_step(kind, options);
                     } catch (const std::invalid_argument& e) {
+                      options.finish();  // a misspelt or old-form option explains a missing goal
                       entry.fail(kind, std::string(e.what()) +
                                            "; fix the step's options (docs/scenario-file.md)");
                     }
@@ -180,7 +182,7 @@ MissionStep parse_entry(Fields& entry, const Scenario& scenario) {
 std::vector<MissionStep> parse_mission(Fields& root, const Scenario& scenario) {
   std::vector<Fields> entries = root.items("mission");
   if (entries.empty()) {
-    root.fail("mission", "the mission needs at least one step, e.g. '- drive_forward: {cm: 30}'");
+    root.fail("mission", "the mission needs at least one step, e.g. '- drive_forward: {distance: 30 cm}'");
   }
   std::vector<MissionStep> mission;
   for (Fields& entry : entries) mission.push_back(parse_entry(entry, scenario));

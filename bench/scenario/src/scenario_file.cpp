@@ -15,7 +15,19 @@ namespace {
 using detail::Fields;
 using detail::Range;
 
-constexpr config::FileKind kScenarioFile{"scenario file", "docs/scenario-file.md", {}};
+// The keys whose name carried the unit before values did, and the unit their numbers were in.
+constexpr config::OldForm kOldForms[] = {
+    {"cm", "distance", "cm"},
+    {"degrees", "angle", "deg"},
+    {"heading_deg", "heading", "deg"},
+    {"angle_deg", "direction", "deg"},
+    {"after_cm", "after_distance", "cm"},
+    {"after_degrees", "after_angle", "deg"},
+    {"wheel_speed_rad_s", "wheel_speed", "rad/s"},
+    {"port_target_counts", "port_target", "counts"},
+    {"port_bemf_counts", "port_bemf", "counts"},
+};
+constexpr config::FileKind kScenarioFile{"scenario file", "docs/scenario-file.md", kOldForms};
 
 std::string resolve(const std::string& base_dir, const std::string& path) {
   const std::filesystem::path p(path);

@@ -127,6 +127,8 @@ class Fields {
   // The error finish() gives for `key`: its replacement line when it is of the old form, else
   // unknown, with the nearest key this mapping read.
   [[noreturn]] void fail_unknown(const std::string& key) const;
+  // The replacement line when `key` is the old form of a key this mapping read, else nothing.
+  [[nodiscard]] std::optional<std::string> old_form_problem(const std::string& key) const;
 
   // FileErrors at key's value (at this mapping when key is absent), at this mapping, at a key
   // itself, and at a given place.

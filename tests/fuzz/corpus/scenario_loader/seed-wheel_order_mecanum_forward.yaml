@@ -15,7 +15,7 @@ emulator:
   seed: 1
 max_duration: 10 s
 mission:
-  - drive_forward: {cm: 30, speed: 0.6}
+  - drive_forward: {distance: 30 cm, speed: 0.6}
     expect:
       reason: distance_reached
       wheels: {front_left: forward, front_right: forward, back_left: forward, back_right: forward}

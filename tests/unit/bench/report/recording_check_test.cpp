@@ -20,9 +20,9 @@ using ::testing::HasSubstr;
 constexpr const char* kCompare =
     "compare:\n"
     "  recording: rec\n"
-    "  bands: {truth_x: 0.1 mm, truth_y: 0.1 mm, truth_heading: 0.01 deg, wheel_speed_rad_s: "
-    "0.01,\n"
-    "          port_target_counts: 0.5}\n";
+    "  bands: {truth_x: 0.1 mm, truth_y: 0.1 mm, truth_heading: 0.01 deg, wheel_speed: "
+    "0.01 rad/s,\n"
+    "          port_target: 0.5 counts}\n";
 
 std::string load_error(const std::filesystem::path& file) {
   try {
@@ -38,7 +38,7 @@ TEST(CompareKey, LoadsBandsInSiUnitsAndThePathRelativeToTheScenario) {
   const auto file = test::write_mecanum_forward(
       dir.path() / "s.yaml",
       "compare:\n  recording: ../elsewhere/rec\n  time_shift: 20 ms\n"
-      "  bands: {truth_x: 1 mm, truth_heading: 0.5 deg, wheel_speed_rad_s: 0.05}\n");
+      "  bands: {truth_x: 1 mm, truth_heading: 0.5 deg, wheel_speed: 0.05 rad/s}\n");
   const scenario::Scenario loaded = scenario::load_scenario_file(file.string(), "t").scenario;
   ASSERT_TRUE(loaded.expect.compare);
   const scenario::RecordingComparison& compare = *loaded.expect.compare;
@@ -73,7 +73,7 @@ TEST(CompareKey, MistakesAreErrorsWithFileAndLine) {
               HasSubstr("has no unit"));
   EXPECT_THAT(error_of("compare: {recording: rec, bands: {truth_z: 1 mm}}\n"),
               HasSubstr("unknown key 'compare.bands.truth_z'"));
-  EXPECT_THAT(error_of("compare: {recording: rec, bands: {wheel_speed_rad_s: -1}}\n"),
+  EXPECT_THAT(error_of("compare: {recording: rec, bands: {wheel_speed: -1 rad/s}}\n"),
               HasSubstr("out of range"));
 }
 

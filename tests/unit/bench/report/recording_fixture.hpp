@@ -65,7 +65,7 @@ inline std::filesystem::path write_mecanum_forward(
       << "emulator: {seed: 1}\n"
       << "max_duration: 10 s\n"
       << "mission:\n"
-      << "  - drive_forward: {cm: 30, speed: 0.6}\n"
+      << "  - drive_forward: {distance: 30 cm, speed: 0.6}\n"
       << extra;
   return file;
 }

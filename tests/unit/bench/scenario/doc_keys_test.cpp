@@ -42,7 +42,7 @@ sample_period: 10 ms
 faults:
   - {kind: delay, direction: both, delay_us: 100, at_step: a, offset: 1 s, duration: 1 s}
 mission:
-  - drive_angle: {angle_deg: 30, cm: 5, speed: 0.5, heading_deg: 0, name: a}
+  - drive_angle: {direction: 30 deg, distance: 5 cm, speed: 0.5, heading: 0 deg, name: a}
     timeout: 3 s
     expect:
       reason: distance_reached
@@ -50,7 +50,7 @@ mission:
       duration: {min: 0 s, max: 3 s}
       wheels: {front_left: forward}
       commands: {port0: positive}
-  - turn_left: {degrees: 10, until: {all: [{after_degrees: 5}, {analog_above: {port: 0, counts: 10}}, {digital: {port: 1, level: true}}]}}
+  - turn_left: {angle: 10 deg, until: {all: [{after_angle: 5 deg}, {analog_above: {port: 0, counts: 10}}, {digital: {port: 1, level: true}}]}}
   - wait_until: {until: {then: [{analog_below: {port: 0, counts: 10}}, {after: 1 s}]}, name: w}
   - wait: {duration: 1 s}
   - set_speed_mode: {enabled: false}

@@ -25,7 +25,7 @@ max_duration: 10 s
 faults:
 )" + faults + R"(
 mission:
-  - drive_forward: {cm: 30, speed: 0.6}
+  - drive_forward: {distance: 30 cm, speed: 0.6}
 )" + (expect.empty() ? "" : "expect:\n" + expect + "\n");
   return test::parse(text).scenario;
 }

@@ -77,6 +77,24 @@ TEST(ScenarioFile, MissingUnitSaysWhichUnitsAreAccepted) {
   EXPECT_THAT(error, HasSubstr("s, ms, us"));
 }
 
+TEST(ScenarioFile, TheOldFormIsRefusedWithItsReplacementLine) {
+  // A step option: the DSL would otherwise refuse the step for having no goal.
+  EXPECT_THAT(load_error(replaced(kValidMecanum, "{distance: 20 cm,", "{cm: 20,")),
+              StartsWith("test.yaml:13:20: 'cm' is the old form; write 'distance: 20 cm'"));
+  EXPECT_THAT(load_error(replaced(kValidMecanum, "{distance: 20 cm, speed: 0.6}",
+                                  "{until: {after_cm: 15}, speed: 0.6}")),
+              StartsWith("test.yaml:13:28: 'after_cm' is the old form; write 'after_distance: 15 cm'"));
+  EXPECT_THAT(load_error(replaced(kValidMecanum, "- strafe_right: {distance: 20 cm, speed: 0.6}",
+                                  "- turn_left: {degrees: 90}")),
+              StartsWith("test.yaml:13:17: 'degrees' is the old form; write 'angle: 90 deg'"));
+}
+
+TEST(ScenarioFile, DecimalUnitsAreExact) {
+  // The DSL counts in cm: 0.2 m is read as the very 20 the old `cm: 20` gave.
+  const Scenario metres = test::parse(replaced(kValidMecanum, "20 cm", "0.2 m")).scenario;
+  EXPECT_EQ(metres.mission[0].step.name(), "strafe_right(cm=20, speed=0.6)");
+}
+
 TEST(ScenarioFile, WrongUnitIsRejected) {
   const std::string error = load_error(replaced(kValidMecanum, "max_duration: 10 s", "max_duration: 10 cm"));
   EXPECT_THAT(error, HasSubstr("test.yaml:11:15: max_duration: '10 cm': unit 'cm' does not fit here (a time); use one of: s, ms, us"));
@@ -99,7 +117,7 @@ TEST(ScenarioFile, BadDirectionWordListsTheChoices) {
 }
 
 TEST(ScenarioFile, StepWithoutGoalOrConditionIsRejected) {
-  const std::string error = load_error(replaced(kValidMecanum, "{cm: 20, speed: 0.6}", "{speed: 0.6}"));
+  const std::string error = load_error(replaced(kValidMecanum, "{distance: 20 cm, speed: 0.6}", "{speed: 0.6}"));
   EXPECT_THAT(error, StartsWith("test.yaml:13:"));
   EXPECT_THAT(error, HasSubstr("fix the step's options"));
 }
@@ -193,10 +211,10 @@ TEST(ScenarioFile, InvalidYamlNamesTheLine) {
 
 TEST(ScenarioFile, ConditionsNestAndFlagNamesAreChecked) {
   const std::string until = replaced(
-      kValidMecanum, "{cm: 20, speed: 0.6}",
-      "{speed: 0.6, until: {any: [{after: 2 s}, {then: [{digital: {port: 1, level: true}}, {after_cm: 5}]}]}}");
+      kValidMecanum, "{distance: 20 cm, speed: 0.6}",
+      "{speed: 0.6, until: {any: [{after: 2 s}, {then: [{digital: {port: 1, level: true}}, {after_distance: 5 cm}]}]}}");
   EXPECT_EQ(load_error(until), "");
-  EXPECT_THAT(load_error(replaced(until, "{after: 2 s}", "{after: 2 s, after_cm: 3}")),
+  EXPECT_THAT(load_error(replaced(until, "{after: 2 s}", "{after: 2 s, after_distance: 3 cm}")),
               HasSubstr("one condition per entry"));
   const std::string flags = std::string(kValidMecanum) + "expect:\n  firmware_flags: {set: [watchdog]}\n";
   EXPECT_THAT(load_error(flags), HasSubstr("'watchdog' is not a firmware flag; use one of link_watchdog_tripped"));

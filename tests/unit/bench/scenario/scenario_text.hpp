@@ -22,7 +22,7 @@ wiring:
   - {port: 3, wheel: back_right, polarity: reversed}
 max_duration: 10 s
 mission:
-  - strafe_right: {cm: 20, speed: 0.6}
+  - strafe_right: {distance: 20 cm, speed: 0.6}
     expect:
       reason: distance_reached
       wheels: {front_left: forward, front_right: backward, back_left: backward, back_right: forward}
