@@ -41,6 +41,7 @@ if(HIL_BUILD_HOST)
   # Host-only text forms (logical values, hex, candump lines, golden-vector files): these use
   # std::string and files, so they live beside the codec, never inside it.
   add_library(hil_protocol_text STATIC
+    text/src/candump.cpp
     text/src/text_format.cpp
     text/src/golden.cpp
     text/src/spec_tables.cpp

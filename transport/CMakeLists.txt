@@ -1,11 +1,10 @@
 # The transports: byte-stream and CAN-frame endpoints (serial, pty, SocketCAN, in-process) and the
-# capture formats (candump logs, pcapng). Links hil::protocol for its CanFrame and capture constants.
+# pcapng capture format. Links hil::protocol for its CanFrame and capture constants.
 find_package(Boost REQUIRED)
 
 add_library(hil_transport
   src/baud_rate.cpp
   src/can_endpoint.cpp
-  src/candump_log.cpp
   src/endpoint.cpp
   src/fd_byte_endpoint.cpp
   src/fd_wait.cpp

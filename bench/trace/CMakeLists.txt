@@ -22,4 +22,4 @@ add_library(hil_bench_trace STATIC
 add_library(hil::bench_trace ALIAS hil_bench_trace)
 hil_bench_part(hil_bench_trace
   PUBLIC hil::transport
-  PRIVATE hil::protocol nlohmann_json::nlohmann_json)
+  PRIVATE hil::protocol hil::protocol_text nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "hil/protocol/candump.hpp"
 #include "hil/protocol/cobs.hpp"
 #include "hil/protocol/golden.hpp"
 #include "hil/protocol/serial.hpp"
@@ -57,13 +58,13 @@ Capture write_vector_capture() {
   microseconds time{1};
   for (const text::GoldenVector& vector : golden_vectors()) {
     const auto bytes = text::parse_hex(vector.serial_hex);
-    const auto frame = text::parse_candump(vector.candump);
+    const auto frame = text::parse_candump_line(vector.candump);
     EXPECT_TRUE(bytes.ok() && frame.ok()) << vector.origin;
     if (!bytes.ok() || !frame.ok()) {
       continue;
     }
     const auto serial = text::decode_serial(bytes.value());
-    const auto can = text::decode_can_frame(frame.value());
+    const auto can = text::decode_can_frame(frame.value().frame);
     EXPECT_TRUE(serial.ok() && can.ok()) << vector.origin << ": the bench cannot decode its own vector";
     if (!serial.ok() || !can.ok()) {
       continue;
@@ -72,7 +73,7 @@ Capture write_vector_capture() {
     writer.write_serial(time, direction, bytes.value());
     capture.packets.push_back({vector.origin + " serial", serial.value().sequence, {}, {}, serial.value().messages});
     time += microseconds{1000};
-    writer.write_can(time, direction, frame.value());
+    writer.write_can(time, direction, frame.value().frame);
     capture.packets.push_back({vector.origin + " CAN", {}, can.value().node, can.value().counter, {can.value().message}});
     time += microseconds{1000};
   }
@@ -204,7 +205,7 @@ TEST(Wireshark, CaptureTimestampsDirectionsAndLinkTypesReadBack) {
   ASSERT_EQ(tshark_problem(), "");
   const std::string path = capture_path("facts");
   const auto serial = text::parse_hex(first_vector(protocol::Direction::FirmwareToHost).serial_hex);
-  const auto can = text::parse_candump(first_vector(protocol::Direction::HostToFirmware).candump);
+  const auto can = text::parse_candump_line(first_vector(protocol::Direction::HostToFirmware).candump);
   ASSERT_TRUE(serial.ok() && can.ok());
   {
     std::ofstream out(path, std::ios::binary);
@@ -213,7 +214,7 @@ TEST(Wireshark, CaptureTimestampsDirectionsAndLinkTypesReadBack) {
     const std::span<const std::uint8_t> bytes(serial.value());
     writer.write_serial(microseconds{1'500'000}, protocol::Direction::FirmwareToHost, bytes.first(3));
     writer.write_serial(microseconds{1'500'125}, protocol::Direction::FirmwareToHost, bytes.subspan(3));
-    writer.write_can(microseconds{4'294'967'296'123}, protocol::Direction::HostToFirmware, can.value());
+    writer.write_can(microseconds{4'294'967'296'123}, protocol::Direction::HostToFirmware, can.value().frame);
   }
   const TsharkRows rows = tshark_fields(path, {"frame.time_epoch", "frame.packet_flags_direction",
                                                "frame.interface_name", "frame.protocols", "hilbench.direction"});

@@ -38,6 +38,6 @@ hil_add_fuzzer(robot_loader SOURCES robot_loader_fuzz.cpp LIBS hil::stack_config
 hil_add_fuzzer(plant_loader SOURCES plant_loader_fuzz.cpp LIBS hil::plant hil::config)
 # The plant fuzzer links the fixture maps next to its temporary plant file.
 target_compile_definitions(fuzz_plant_loader PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-hil_add_fuzzer(candump_reader SOURCES candump_reader_fuzz.cpp LIBS hil::transport)
+hil_add_fuzzer(candump_reader SOURCES candump_reader_fuzz.cpp LIBS hil::protocol_text)
 hil_add_fuzzer(scenario_loader SOURCES scenario_loader_fuzz.cpp LIBS hil::bench_scenario)
 target_compile_definitions(fuzz_scenario_loader PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

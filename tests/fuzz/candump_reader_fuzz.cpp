@@ -1,20 +1,19 @@
-// Arbitrary text into the candump log reader. It reports errors as values, so nothing may be
-// thrown at all; an error names the source and line first. Every record it returns is a frame
-// the protocol can carry, and formatting it and parsing the line back gives the same record
-// (the recorder and the reader share one format).
+// Arbitrary text into the one candump -L reader (hil/protocol/candump.hpp). It reports errors as
+// values, so nothing may be thrown at all; an error names the source and line first. Every
+// record it returns is a frame the protocol can carry, and formatting it and parsing the line
+// back gives the same record (the recorder and the reader share one format).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <sstream>
 #include <string>
 #include <string_view>
 
 #include "fuzz_check.hpp"
-#include "hil/transport/candump_log.hpp"
+#include "hil/protocol/candump.hpp"
 
 namespace {
 
-using namespace hil::transport;
+using namespace hil::protocol::text;
 
 constexpr std::string_view kSource = "fuzz.log";
 
@@ -25,26 +24,24 @@ void check_record(const CandumpRecord& record) {
   const std::string line = format_candump_line(record);
   const Result<CandumpRecord> again = parse_candump_line(line);
   HIL_FUZZ_CHECK(again.ok(), "a formatted record does not parse back");
-  HIL_FUZZ_CHECK(again->timestamp_since_epoch == record.timestamp_since_epoch &&
-                     again->interface == record.interface && again->frame.id == record.frame.id &&
-                     again->frame.len == record.frame.len &&
-                     std::memcmp(again->frame.data, record.frame.data, record.frame.len) == 0,
+  HIL_FUZZ_CHECK(again.value().timestamp == record.timestamp && again.value().interface == record.interface &&
+                     again.value().frame.id == record.frame.id && again.value().frame.len == record.frame.len &&
+                     std::memcmp(again.value().frame.data, record.frame.data, record.frame.len) == 0,
                  "a formatted record parses back to another record");
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
-  const Result<std::vector<CandumpRecord>> log = read_candump_log(in, kSource);
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const Result<std::vector<CandumpLogLine>> log = read_candump_log(text, kSource);
   if (!log.ok()) {
-    HIL_FUZZ_CHECK(log.error().code == ErrorCode::kBadLogLine, "a log error with another code");
-    HIL_FUZZ_CHECK(std::string_view(log.error().message).starts_with(std::string(kSource) + ":"),
+    HIL_FUZZ_CHECK(std::string_view(log.error()).starts_with(std::string(kSource) + ":"),
                    "a log error that does not name the source line");
     return 0;
   }
-  for (const CandumpRecord& record : log.value()) {
-    check_record(record);
+  for (const CandumpLogLine& line : log.value()) {
+    check_record(line.record);
   }
   return 0;
 }

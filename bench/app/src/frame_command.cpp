@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "frame_budget.hpp"
 #include "hil/protocol/can.hpp"
+#include "hil/protocol/candump.hpp"
 #include "hil/protocol/golden.hpp"
 #include "hil/protocol/text.hpp"
 
@@ -52,14 +53,27 @@ int run_encode(const EncodeOptions& options) {
   }
   std::printf("%s", text::describe_logical(logical.value()).c_str());
   std::printf("serial:  %s\n", text::to_hex(serial.value()).c_str());
-  std::printf("candump: %s\n", text::format_candump(can.value(), options.interface).c_str());
+  const text::CandumpRecord record{{}, options.interface, can.value()};
+  std::printf("candump: %s\n", text::format_candump_line(record).c_str());
   return kExitOk;
+}
+
+// A whole candump -L line starts with its timestamp; cansend's form is the frame alone.
+text::Result<protocol::CanFrame> parse_can_input(const std::string& input) {
+  if (!input.starts_with('(')) {
+    return text::parse_candump_frame(input);
+  }
+  const auto record = text::parse_candump_line(input);
+  if (!record.ok()) {
+    return text::Result<protocol::CanFrame>::failure(record.error());
+  }
+  return text::Result<protocol::CanFrame>::success(record.value().frame);
 }
 
 int run_decode(const std::vector<std::string>& input) {
   const std::string joined = join(input);
   if (joined.find('#') != std::string::npos) {
-    const auto frame = text::parse_candump(joined);
+    const auto frame = parse_can_input(joined);
     if (!frame.ok()) {
       return bad_input(frame.error());
     }
@@ -142,7 +156,7 @@ void add_frame_command(CLI::App& app, int& exit_code) {
       "decode",
       "Decode one serial frame given as hex (delimiter optional) or one CAN frame given as a candump -L "
       "line or ID#DATA; prints every message with units.");
-  decode->add_option("input", *decode_input, "hex bytes, or a candump line such as '(0.0) can0 301#...'")
+  decode->add_option("input", *decode_input, "hex bytes, or a candump -L line such as '(0.000000) can0 301#0102' or its frame alone, 301#0102")
       ->required();
   decode->footer("Examples: hilbench frame decode 02010a09030106ffbc3b9a2d00\n"
                  "          hilbench frame decode '(0.000000) can0 091#0106FF00'");

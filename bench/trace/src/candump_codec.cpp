@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "hil/bench/trace/candump_wire_log.hpp"
-#include "hil/transport/candump_log.hpp"
+#include "hil/protocol/candump.hpp"
 
 namespace hil::bench::trace {
 namespace {
@@ -24,13 +24,13 @@ trace::CandumpCodec candump_codec() {
     const std::string interface = interface_of(header);
     for (const trace::WireEvent& event : events) {
       const auto& frame = std::get<trace::CanFrameRecord>(event.payload);
-      transport::CandumpRecord record;
-      record.timestamp_since_epoch = std::chrono::microseconds(event.time_us);
+      protocol::text::CandumpRecord record;
+      record.timestamp = std::chrono::microseconds(event.time_us);
       record.interface = interface;
       record.frame.id = frame.id;
       record.frame.len = frame.len;
       std::copy(frame.data.begin(), frame.data.end(), record.frame.data);
-      out += transport::format_candump_line(record);
+      out += protocol::text::format_candump_line(record);
       out += '\n';
     }
     return out;

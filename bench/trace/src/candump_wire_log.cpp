@@ -5,8 +5,9 @@
 #include <string>
 
 #include "hil/protocol/can.hpp"
+#include "hil/protocol/candump.hpp"
 #include "hil/protocol/descriptor.hpp"
-#include "hil/transport/candump_log.hpp"
+#include "text_lines.hpp"
 
 namespace hil::bench::trace {
 namespace {
@@ -17,29 +18,12 @@ std::string hex3(std::uint16_t id) {
   return text;
 }
 
-Error bad_line(std::string_view source_name, std::size_t number, const std::string& why) {
-  return Error{ErrorCode::kBadFile,
-               std::string(source_name) + ":" + std::to_string(number) + ": " + why};
-}
-
-Result<WireEvent> wire_event(const transport::CandumpRecord& record) {
-  const auto direction = can_frame_direction(record.frame.id);
-  if (!direction) {
-    const unsigned message_id = record.frame.id >> protocol::kCanNodeBits;
-    char message[8];
-    std::snprintf(message, sizeof message, "0x%02X", message_id);
-    return Error{ErrorCode::kBadFile,
-                 "CAN id " + hex3(record.frame.id) + " carries message id " + message +
-                     ", which protocol/SPEC.md does not define, so its direction is unknown: "
-                     "this is not the robot's protocol traffic; record only the robot's "
-                     "frames or remove the line"};
-  }
-  CanFrameRecord frame;
-  frame.id = record.frame.id;
-  frame.len = record.frame.len;
-  std::copy(record.frame.data, record.frame.data + protocol::kCanMaxDataBytes, frame.data.begin());
-  return WireEvent{static_cast<std::uint64_t>(record.timestamp_since_epoch.count()), *direction,
-                   frame};
+std::string undefined_message(std::uint16_t can_id) {
+  char message[8];
+  std::snprintf(message, sizeof message, "0x%02X", static_cast<unsigned>(can_id >> protocol::kCanNodeBits));
+  return "CAN id " + hex3(can_id) + " carries message id " + message +
+         ", which protocol/SPEC.md does not define, so its direction is unknown: this is not the "
+         "robot's protocol traffic";
 }
 
 }  // namespace
@@ -56,19 +40,22 @@ std::optional<WireDirection> can_frame_direction(std::uint16_t can_id) {
 
 Result<std::vector<WireEvent>> parse_candump_wire_log(std::string_view text,
                                                       std::string_view source_name) {
+  const auto lines = protocol::text::read_candump_log(text, source_name);
+  if (!lines.ok()) return Error{ErrorCode::kBadFile, lines.error()};
   std::vector<WireEvent> events;
-  std::size_t number = 0;
-  while (!text.empty()) {
-    ++number;
-    const auto end = text.find('\n');
-    const std::string_view line = text.substr(0, end);
-    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
-    if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
-    auto record = transport::parse_candump_line(line);
-    if (!record) return bad_line(source_name, number, record.error().message);
-    auto event = wire_event(*record);
-    if (!event) return bad_line(source_name, number, event.error().message);
-    events.push_back(std::move(event).value());
+  events.reserve(lines.value().size());
+  for (const protocol::text::CandumpLogLine& line : lines.value()) {
+    const protocol::CanFrame& frame = line.record.frame;
+    const auto direction = can_frame_direction(frame.id);
+    if (!direction) {
+      return bad_line(source_name, line.line_number, undefined_message(frame.id),
+                      "record only the robot's frames or remove the line");
+    }
+    CanFrameRecord payload;
+    payload.id = frame.id;
+    payload.len = frame.len;
+    std::copy(frame.data, frame.data + protocol::kCanMaxDataBytes, payload.data.begin());
+    events.push_back(WireEvent{static_cast<std::uint64_t>(line.record.timestamp.count()), *direction, payload});
   }
   return events;
 }

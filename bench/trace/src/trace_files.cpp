@@ -28,8 +28,8 @@ Result<std::string> render_wire_log(const Trace& trace, const CandumpCodec& cand
   }
   if (!candump.render) {
     return Error{ErrorCode::kMissingHook,
-                 "the trace of a CAN link needs a candump -L writer: pass transport's "
-                 "format_candump_line through CandumpCodec::render"};
+                 "the trace of a CAN link needs a candump -L writer: pass candump_codec() "
+                 "(hil/bench/trace/candump_codec.hpp)"};
   }
   return candump.render(trace.header, trace.wire_events);
 }
@@ -43,7 +43,7 @@ Result<std::vector<WireEvent>> parse_wire_log(const TraceHeader& header, std::st
   if (!candump.parse) {
     return Error{ErrorCode::kMissingHook,
                  source_name + ": reading a CAN trace needs a candump -L reader: pass "
-                               "transport's read_candump_log through CandumpCodec::parse"};
+                               "candump_codec() (hil/bench/trace/candump_codec.hpp)"};
   }
   return candump.parse(text, source_name);
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hil/protocol/can.hpp"
+#include "hil/protocol/candump.hpp"
 
 namespace hil::protocol::text {
 namespace {
@@ -72,7 +73,7 @@ std::vector<GoldenVector> generate_vectors(const MessageDescriptor& message) {
     const auto can = encode_can_frame(reparsed.value(), static_cast<std::uint8_t>(vector.node),
                                       static_cast<std::uint8_t>(vector.counter));
     vector.serial_hex = to_hex(serial.value());
-    vector.candump = format_candump(can.value());
+    vector.candump = format_candump_line(CandumpRecord{{}, "can0", can.value()});
     vectors.push_back(vector);
     ++number;
   }
@@ -209,7 +210,7 @@ Verdict verify(const GoldenVector& v) {
   if (!expected_serial.ok()) {
     return fail("serial: " + expected_serial.error());
   }
-  const auto expected_can = parse_candump(v.candump);
+  const auto expected_can = parse_candump_line(v.candump);
   if (!expected_can.ok()) {
     return fail("candump: " + expected_can.error());
   }
@@ -225,8 +226,9 @@ Verdict verify(const GoldenVector& v) {
                                             static_cast<std::uint8_t>(v.counter));
   if (!encoded_can.ok()) {
     problems += "; logical -> CAN fails: " + encoded_can.error();
-  } else if (format_candump(encoded_can.value()) != format_candump(expected_can.value())) {
-    problems += "; logical -> CAN gives " + format_candump(encoded_can.value()) + ", vector has " + v.candump;
+  } else if (const std::string encoded = format_candump_frame(encoded_can.value());
+             encoded != format_candump_frame(expected_can.value().frame)) {
+    problems += "; logical -> CAN gives " + encoded + ", vector has " + v.candump;
   }
   const auto decoded_serial = decode_serial(expected_serial.value());
   if (!decoded_serial.ok()) {
@@ -236,7 +238,7 @@ Verdict verify(const GoldenVector& v) {
              decoded_serial.value().sequence != v.sequence) {
     problems += "; serial -> logical differs from the vector's logical line or sequence";
   }
-  const auto decoded_can = decode_can_frame(expected_can.value());
+  const auto decoded_can = decode_can_frame(expected_can.value().frame);
   if (!decoded_can.ok()) {
     problems += "; CAN -> logical fails: " + decoded_can.error();
   } else if (format_logical(decoded_can.value().message) != expected_text ||

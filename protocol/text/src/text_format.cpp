@@ -273,69 +273,6 @@ Result<std::vector<std::uint8_t>> parse_hex(std::string_view text) {
   return Result<std::vector<std::uint8_t>>::success(bytes);
 }
 
-std::string format_candump(const CanFrame& frame, std::string_view interface, double timestamp_s) {
-  char head[64];
-  std::snprintf(head, sizeof head, "(%.6f) %.*s %03X#", timestamp_s, static_cast<int>(interface.size()),
-                interface.data(), static_cast<unsigned>(frame.id));
-  std::string out = head;
-  for (std::size_t i = 0; i < frame.len && i < kCanMaxDataBytes; ++i) {
-    char byte[3];
-    std::snprintf(byte, sizeof byte, "%02X", static_cast<unsigned>(frame.data[i]));
-    out += byte;
-  }
-  return out;
-}
-
-Result<CanFrame> parse_candump(std::string_view line) {
-  line = trim(line);
-  if (!line.empty() && line.front() == '(') {
-    const std::size_t close = line.find(')');
-    const std::size_t iface_end = close == std::string_view::npos ? close : line.find(' ', close + 2);
-    if (close == std::string_view::npos || iface_end == std::string_view::npos) {
-      return Result<CanFrame>::failure("candump -L line must look like '(0.000000) can0 301#0102'");
-    }
-    line = trim(line.substr(iface_end));
-  }
-  const std::size_t hash = line.find('#');
-  if (hash == std::string_view::npos) {
-    return Result<CanFrame>::failure(std::string("CAN frame '") + std::string(line) + "' lacks '#' between id and data");
-  }
-  const std::string_view id_text = line.substr(0, hash);
-  if (id_text.empty() || id_text.size() > 3) {
-    return Result<CanFrame>::failure(std::string("CAN id '") + std::string(id_text) +
-                                     "' must be 1-3 hex digits: only 11-bit identifiers are used");
-  }
-  unsigned id = 0;
-  for (const char c : id_text) {
-    const int digit = hex_digit(c);
-    if (digit < 0) {
-      return Result<CanFrame>::failure(std::string("CAN id '") + std::string(id_text) + "' is not hex");
-    }
-    id = id * 16U + static_cast<unsigned>(digit);
-  }
-  if (id > kCanMaxStandardId) {
-    return Result<CanFrame>::failure(std::string("CAN id ") + std::string(id_text) + " exceeds 0x7FF");
-  }
-  const std::string_view data_text = line.substr(hash + 1);
-  CanFrame frame;
-  frame.id = static_cast<std::uint16_t>(id);
-  if (!data_text.empty()) {
-    const auto data = parse_hex(data_text);
-    if (!data.ok()) {
-      return Result<CanFrame>::failure(std::string("CAN data: ") + data.error());
-    }
-    if (data.value().size() > kCanMaxDataBytes) {
-      return Result<CanFrame>::failure(std::string("CAN data has ") + std::to_string(data.value().size()) +
-                                       " bytes; classic CAN carries at most 8");
-    }
-    frame.len = static_cast<std::uint8_t>(data.value().size());
-    for (std::size_t i = 0; i < frame.len; ++i) {
-      frame.data[i] = data.value()[i];
-    }
-  }
-  return Result<CanFrame>::success(frame);
-}
-
 Result<std::vector<std::uint8_t>> encode_serial(const LogicalMessage& message, std::uint8_t sequence) {
   const auto payload = encode_payload_of(message);
   if (!payload.ok()) {

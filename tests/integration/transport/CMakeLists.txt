@@ -8,4 +8,4 @@ hil_add_gtest(hil_transport_pty_tests LABELS integration
 # keeps only the first of several labels (gtest_discover_tests flattens the PROPERTIES list).
 hil_add_gtest(hil_transport_vcan_tests LABELS vcan
   SOURCES vcan_test.cpp
-  LIBS hil::transport)
+  LIBS hil::transport hil::protocol_text)

@@ -9,15 +9,17 @@
 
 #include <array>
 #include <fstream>
-#include <sstream>
 #include <thread>
 #include <vector>
 
 #include "hil/transport/can_endpoint.hpp"
-#include "hil/transport/candump_log.hpp"
+#include "hil/protocol/candump.hpp"
 
 namespace hil::transport {
 namespace {
+
+namespace text = hil::protocol::text;
+using text::CandumpRecord;
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
@@ -145,10 +147,13 @@ class Vcan : public ::testing::Test {
       std::this_thread::sleep_for(5ms);
     }
     candump.expect_ran(candump.wait_for(kToolLimit));
-    std::istringstream log(candump.output());
-    auto records = read_candump_log(log, "candump -L output");
-    EXPECT_TRUE(records.ok()) << records.error().message;
-    return records.ok() ? *records : std::vector<CandumpRecord>{};
+    const auto lines = text::read_candump_log(candump.output(), "candump -L output");
+    EXPECT_TRUE(lines.ok()) << lines.error();
+    std::vector<CandumpRecord> records;
+    for (const text::CandumpLogLine& line : lines.ok() ? lines.value() : std::vector<text::CandumpLogLine>{}) {
+      records.push_back(line.record);
+    }
+    return records;
   }
 
   static void expect_consecutive(const std::vector<CandumpRecord>& records, std::size_t count) {
@@ -161,7 +166,7 @@ class Vcan : public ::testing::Test {
       ASSERT_EQ(frame.len, want.len);
       for (std::size_t b = 0; b < frame.len; ++b) EXPECT_EQ(frame.data[b], want.data[b]) << i;
       if (i > 0) {
-        EXPECT_GE(records[i].timestamp_since_epoch, records[i - 1].timestamp_since_epoch);
+        EXPECT_GE(records[i].timestamp, records[i - 1].timestamp);
       }
     }
   }
@@ -250,13 +255,12 @@ TEST_F(Vcan, CanplayerReplaysALogTheBenchWrote) {
   const std::string path = std::string(HIL_BINARY_DIR) + "/vcan_replay_test.log";
   {
     std::ofstream file(path);
-    CandumpWriter writer(file);
     for (std::uint8_t i = 0; i < 4; ++i) {
       CandumpRecord record;
-      record.timestamp_since_epoch = 1'700'000'000'000'000us + std::chrono::milliseconds{i};
+      record.timestamp = 1'700'000'000'000'000us + std::chrono::milliseconds{i};
       record.interface = kInterface;
       record.frame = numbered(i);
-      writer.write(record);
+      file << text::format_candump_line(record) << '\n';
     }
   }
   Tool canplayer({"canplayer", "-I", path});

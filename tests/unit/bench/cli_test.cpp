@@ -40,7 +40,7 @@ TEST(HilbenchCli, EncodeThenDecodeGivesTheMessageBack) {
   ASSERT_EQ(decoded.exit_code, 0) << decoded.output;
   EXPECT_TRUE(contains(decoded.output, "sequence 7")) << decoded.output;
   EXPECT_TRUE(contains(decoded.output, "-250 counts")) << decoded.output;
-  const CliRun from_can = hilbench("frame decode '(1.5) vcan0 091#0106FF09'");
+  const CliRun from_can = hilbench("frame decode '(1.500000) vcan0 091#0106FF09'");
   ASSERT_EQ(from_can.exit_code, 0) << from_can.output;
   EXPECT_TRUE(contains(from_can.output, "rolling counter 9"));
   EXPECT_TRUE(contains(from_can.output, "-250 counts"));

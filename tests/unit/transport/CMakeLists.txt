@@ -1,6 +1,5 @@
 hil_add_gtest(hil_transport_unit_tests LABELS unit
   SOURCES
-    candump_log_test.cpp
     can_endpoint_test.cpp
     inproc_test.cpp
     link_spec_test.cpp

@@ -20,7 +20,7 @@ std::string slurp(const std::filesystem::path& path) {
   return buffer.str();
 }
 
-// Stands in for transport's candump -L codec: a trivially checkable text, not the format.
+// Stands in for the candump -L codec: a trivially checkable text, not the format.
 CandumpCodec fake_candump() {
   CandumpCodec codec;
   codec.render = [](const TraceHeader&, const std::vector<WireEvent>& events) {

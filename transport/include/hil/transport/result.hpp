@@ -21,7 +21,6 @@ enum class ErrorCode {
   kInvalidFrame,      // a CAN frame the protocol cannot have: id past 11 bits, over 8 bytes
   kPeerClosed,        // the other end went away
   kTimeout,           // a bounded write did not complete in time
-  kBadLogLine,        // a candump log line that does not parse
   kIo,                // any other operating-system failure
 };
 

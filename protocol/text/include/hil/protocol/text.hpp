@@ -1,6 +1,6 @@
 #pragma once
-// Host-side text forms of protocol messages: "Name field=value ..." logical text, hex serial
-// frames and can-utils candump -L lines. Used by hilbench, the generator and the tests; not part
+// Host-side text forms of protocol messages: "Name field=value ..." logical text and hex serial
+// frames (CAN frames as text: candump.hpp). Used by hilbench, the generator and the tests; not part
 // of the firmware codec (it allocates and returns error text).
 #include <array>
 #include <cstddef>
@@ -61,12 +61,6 @@ std::string snake_case(std::string_view camel_case);
 std::string to_hex(std::span<const std::uint8_t> bytes);
 // Hex digits, optionally separated by spaces, colons or dashes.
 Result<std::vector<std::uint8_t>> parse_hex(std::string_view text);
-
-// "(1436509052.249713) can0 301#0102030405060708" (candump -L); timestamp printed with 6 decimals.
-std::string format_candump(const CanFrame& frame, std::string_view interface = "can0",
-                           double timestamp_s = 0.0);
-// Accepts a candump -L line or a bare cansend "ID#DATA" form. Only 11-bit ids, <= 8 bytes.
-Result<CanFrame> parse_candump(std::string_view line);
 
 Result<std::vector<std::uint8_t>> encode_serial(const LogicalMessage& message,
                                                 std::uint8_t sequence);

@@ -4,8 +4,8 @@
 // identifier does (protocol/SPEC.md "CAN mapping": identifier = message id << 4 | node id, and
 // every message id of the table has one direction), so the direction is recovered from it.
 //
-// The lines themselves are parsed by transport's candump -L reader (hil/transport/
-// candump_log.hpp); this is the CandumpCodec::parse the trace files need for CAN links.
+// The log is read by the one candump -L reader (hil/protocol/candump.hpp, read_candump_log);
+// this is the CandumpCodec::parse the trace files need for CAN links.
 #include <cstdint>
 #include <optional>
 #include <string_view>

@@ -3,10 +3,9 @@
 // wire.candump.log for CAN links) and manifest.json, which lists the other files with their sizes
 // and FNV-1a hashes and the trace hash over all of them. A fixture recording is such a directory.
 //
-// The CAN wire log is the candump -L format, whose reader and writer live in transport/
-// (hil/transport/candump_log.hpp). The trace writer takes that codec as a CandumpCodec, so these
-// files stay testable without it; candump_codec.hpp adapts transport's functions to it (reading
-// through candump_wire_log.hpp).
+// The CAN wire log is the candump -L format, whose one codec is hil/protocol/candump.hpp. The
+// trace writer takes it as a CandumpCodec, so these files stay testable without it;
+// candump_codec.hpp adapts the codec to it (reading through candump_wire_log.hpp).
 #include <cstdint>
 #include <filesystem>
 #include <functional>
