@@ -5,6 +5,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(hil_stack
   src/frames.cpp
+  src/wheels.cpp
   src/kinematics.cpp
   src/motor_adapter.cpp
   src/pid.cpp

@@ -8,6 +8,7 @@ add_library(hil_bench_scenario STATIC
   src/firmware_flags.cpp
   src/link_recovery.cpp
   src/mission_parse.cpp
+  src/plant_wheels.cpp
   src/recorder.cpp
   src/recording_check.cpp
   src/replay.cpp

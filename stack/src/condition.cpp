@@ -93,12 +93,11 @@ class WheelStall final : public Cloneable<WheelStall> {
   [[nodiscard]] bool update(const StepContext& c) override {
     const TickFeedback& fb = c.feedback();
     bool stalled = false;
-    for (std::size_t i = 0; i < fb.wheel_count; ++i) {
-      const WheelSnapshot& w = fb.wheels[i];
-      if (w.port != port_) continue;
+    for_each_wheel(fb.wheels, [&](auto, const WheelSnapshot& w) {
+      if (w.port != port_) return;
       stalled = std::abs(w.target_rad_s) > threshold_rad_s_ &&
                 std::abs(w.measured_rad_s) < threshold_rad_s_;
-    }
+    });
     stalled_s_ = stalled ? stalled_s_ + fb.motion.dt_s : 0.0;
     return stalled && stalled_s_ >= duration_s_;
   }

@@ -9,23 +9,24 @@
 namespace hil::stack {
 namespace {
 
-std::vector<MotorAdapter> make_adapters(const RobotConfig& config, Eigen::Index wheel_count) {
-  if (static_cast<Eigen::Index>(config.motors.size()) != wheel_count) {
-    throw std::invalid_argument("robot '" + config.name + "': the drivetrain has " +
-                                std::to_string(wheel_count) + " wheels but " +
-                                std::to_string(config.motors.size()) +
-                                " motors are configured; define one motor per wheel");
+Wheels<MotorAdapter> make_adapters(const RobotConfig& config) {
+  if (drivetrain_of(config.motors) != config.geometry.drivetrain) {
+    throw std::invalid_argument("robot '" + config.name + "': the geometry is " +
+                                std::string(to_string(config.geometry.drivetrain)) +
+                                " but the motors are a " +
+                                std::string(to_string(drivetrain_of(config.motors))) +
+                                " drivetrain's; define one motor per wheel");
   }
   std::set<MotorPort> ports;
-  std::vector<MotorAdapter> adapters;
-  for (const MotorCalibration& motor : config.motors) {
+  for_each_wheel(config.motors, [&](auto, const MotorCalibration& motor) {
     if (!ports.insert(motor.port).second) {
       throw std::invalid_argument("robot '" + config.name + "': motor port " +
                                   std::to_string(motor.port) + " is used twice");
     }
-    adapters.emplace_back(motor, config.firmware, config.encoder);
-  }
-  return adapters;
+  });
+  return map_wheels(config.motors, [&](auto, const MotorCalibration& motor) {
+    return MotorAdapter(motor, config.firmware, config.encoder);
+  });
 }
 
 // Limits are checked here, once, so a bad robot definition fails before any mission starts.
@@ -51,22 +52,22 @@ Runner::Runner(Platform& platform, RobotConfig config)
     : platform_(platform),
       config_(std::move(config)),
       kinematics_(config_.geometry),
-      adapters_(make_adapters(config_, kinematics_.wheel_count())),
+      adapters_(make_adapters(config_)),
       drive_(config_.drive),
       observer_(config_.guards.stall_observer_time_constant_s) {
   check_limits(config_);
-  for (const MotorAdapter& adapter : adapters_) {
-    state_.motors.push_back({adapter.port(), 0.0, 0.0, 0.0, MotorCommand::coast(), 0});
-  }
+  state_.motors = map_wheels(adapters_, [](auto, const MotorAdapter& adapter) {
+    return MotorState{adapter.port(), 0.0, 0.0, 0.0, MotorCommand::coast(), 0};
+  });
 }
 
 void Runner::start(const Step& mission) {
   odometry_.reset(platform_.imu().heading_rad);
   observer_.reset(state_.measured, platform_.imu());
   drive_.reset();
-  for (const MotorAdapter& adapter : adapters_) {
+  for_each_wheel(adapters_, [this](auto, const MotorAdapter& adapter) {
     platform_.set_bemf_offset(adapter.port(), adapter.calibration().bemf_offset_counts);
-  }
+  });
   state_.finished_steps.clear();
   state_.active_step.clear();
   mission_ = mission;
@@ -103,19 +104,20 @@ TickFeedback Runner::sense(double dt_s) {
   TickFeedback fb;
   fb.now_s = static_cast<double>(*last_tick_us_) * 1e-6;
   fb.speed_mode_active = platform_.speed_mode_active();
-  WheelVector wheels(kinematics_.wheel_count());
-  for (std::size_t i = 0; i < adapters_.size(); ++i) {
-    MotorAdapter& adapter = adapters_[i];
+  for_each_wheel(adapters_, [&](auto wheel, MotorAdapter& adapter) {
     adapter.update(platform_.motor_readback(adapter.port()), dt_s);
-    wheels(static_cast<Eigen::Index>(i)) = adapter.velocity_rad_s();
-    fb.wheels[i] = {adapter.port(), state_.motors[i].target_rad_s, adapter.velocity_rad_s()};
-    state_.motors[i].measured_rad_s = adapter.velocity_rad_s();
-    state_.motors[i].bemf_rad_s = adapter.bemf_velocity_rad_s();
-    state_.motors[i].rejected_jumps = adapter.rejected_jumps();
-  }
-  fb.wheel_count = adapters_.size();
+    MotorState& motor = at(state_.motors, wheel);
+    motor.measured_rad_s = adapter.velocity_rad_s();
+    motor.bemf_rad_s = adapter.bemf_velocity_rad_s();
+    motor.rejected_jumps = adapter.rejected_jumps();
+  });
+  // The targets are the previous tick's: this tick has not commanded yet.
+  fb.wheels = map_wheels(state_.motors, [](auto, const MotorState& motor) {
+    return WheelSnapshot{motor.port, motor.target_rad_s, motor.measured_rad_s};
+  });
   const ImuReading imu = platform_.imu();
-  ChassisVelocity body = kinematics_.forward(wheels);
+  ChassisVelocity body = kinematics_.forward(
+      map_wheels(state_.motors, [](auto, const MotorState& motor) { return motor.measured_rad_s; }));
   body.wz_rad_s = imu.yaw_rate_rad_s;  // the IMU is authoritative for rotation
   odometry_.update(body, imu.heading_rad, dt_s);
 
@@ -168,22 +170,21 @@ void Runner::actuate(const TickFeedback& feedback) {
     measured.vy_m_s = state_.plan.vy_m_s;
   }
   state_.command = drive_.update(state_.plan, measured, feedback.motion.dt_s);
-  const WheelVector targets =
+  const Wheels<double> targets =
       desaturate(kinematics_.inverse(state_.command), config_.limits.max_wheel_speed_rad_s);
-  const WheelVector pwm = speed_mode_pwm_percent(targets);
-  for (std::size_t i = 0; i < adapters_.size(); ++i) {
-    const auto wheel = static_cast<Eigen::Index>(i);
-    MotorState& motor = state_.motors[i];
-    motor.target_rad_s = targets(wheel);
+  const Wheels<double> pwm = speed_mode_pwm_percent(targets);
+  for_each_wheel(adapters_, [&](auto wheel, const MotorAdapter& adapter) {
+    MotorState& motor = at(state_.motors, wheel);
+    motor.target_rad_s = at(targets, wheel);
     if (!state_.link_healthy) {
       motor.command = MotorCommand::coast();
     } else if (feedback.speed_mode_active) {
-      motor.command = adapters_[i].pwm_command(pwm(wheel));
+      motor.command = adapter.pwm_command(at(pwm, wheel));
     } else {
-      motor.command = adapters_[i].velocity_command(targets(wheel));
+      motor.command = adapter.velocity_command(at(targets, wheel));
     }
     platform_.command_motor(motor.port, motor.command);
-  }
+  });
 }
 
 }  // namespace hil::stack

@@ -21,15 +21,15 @@ const std::string kSource = "fuzz-robot.yaml";
 bool positive_finite(double value) { return std::isfinite(value) && value > 0.0; }
 
 void check_loaded(const RobotConfig& config) {
-  const std::size_t wheels = config.geometry.drivetrain == Drivetrain::differential ? 2U : 4U;
-  HIL_FUZZ_CHECK(config.motors.size() == wheels, "motor count differs from the drivetrain's wheels");
+  HIL_FUZZ_CHECK(drivetrain_of(config.motors) == config.geometry.drivetrain,
+                 "the motors are not the drivetrain's wheels");
   unsigned ports_used = 0;
-  for (const MotorCalibration& motor : config.motors) {
+  for_each_wheel(config.motors, [&](auto, const MotorCalibration& motor) {
     HIL_FUZZ_CHECK(motor.port <= 3, "motor port outside 0..3");
     HIL_FUZZ_CHECK((ports_used & (1U << motor.port)) == 0, "two motors share a port");
     ports_used |= 1U << motor.port;
     HIL_FUZZ_CHECK(positive_finite(motor.ticks_to_rad), "ticks_to_rad not finite and positive");
-  }
+  });
   HIL_FUZZ_CHECK(positive_finite(config.geometry.wheel_radius_m), "wheel radius not finite and positive");
   HIL_FUZZ_CHECK(positive_finite(config.geometry.wheelbase_m), "wheelbase not finite and positive");
   HIL_FUZZ_CHECK(config.geometry.drivetrain == Drivetrain::differential ||

@@ -6,6 +6,8 @@
 
 #include "hil/stack/frames.hpp"
 #include "hil/stack/kinematics.hpp"
+#include "parse.hpp"
+#include "plant_wheels.hpp"
 
 namespace hil::bench::scenario::detail {
 namespace {
@@ -70,16 +72,13 @@ std::optional<std::string> check_turn_geometry(const Scenario& scenario,
   }
   const double imu_rad = observed.result->angle_rad;
   if (std::abs(imu_rad) < kTurnCheckMinRad) return std::nullopt;
-  const stack::Kinematics kinematics(scenario.robot.geometry);
-  if (static_cast<std::size_t>(kinematics.wheel_count()) != observed.wheel_rotation_rad.size()) {
-    return std::nullopt;
-  }
-  stack::WheelVector rotation_rad(kinematics.wheel_count());
-  for (Eigen::Index i = 0; i < rotation_rad.size(); ++i) {
-    rotation_rad[i] = observed.wheel_rotation_rad[static_cast<std::size_t>(i)];
-  }
+  const std::optional<stack::Wheels<double>> rotation_rad =
+      robot_wheel_values(observed.wheel_rotation_rad, wheel_names(scenario.plant.chassis.kind),
+                         scenario.robot.geometry.drivetrain);
+  if (!rotation_rad) return std::nullopt;
   // forward() is linear, so wheel rotations in give the chassis rotation they imply.
-  const double wheels_rad = kinematics.forward(rotation_rad).wz_rad_s;
+  const double wheels_rad =
+      stack::Kinematics(scenario.robot.geometry).forward(*rotation_rad).wz_rad_s;
   const double ratio = wheels_rad / imu_rad;
   // Not finite: a link without ground truth (a real robot) has no wheel rotations to judge.
   if (!std::isfinite(ratio) || std::abs(ratio - 1.0) <= kTurnAgreementTolerance) return std::nullopt;

@@ -76,7 +76,9 @@ double wire_value(std::uint8_t port, const stack::MotorCommand& command, std::in
 
 Recorder::Recorder(const Scenario& scenario, session::RunSession& session, StepStarted on_step)
     : scenario_(scenario), session_(session), on_step_(std::move(on_step)) {
-  for (const stack::MotorCalibration& motor : scenario.robot.motors) ports_.push_back(motor.port);
+  stack::for_each_wheel(scenario.robot.motors, [this](auto, const stack::MotorCalibration& motor) {
+    ports_.push_back(motor.port);
+  });
   run_.steps.resize(scenario.mission.size());
   const std::size_t wheels = emulator::plant::wheel_count(scenario.plant.chassis.kind);
   for (StepObservation& step : run_.steps) step.wheel_rotation_rad.assign(wheels, 0.0);
@@ -155,12 +157,12 @@ void Recorder::integrate(double dt_s) {
     }
   }
   const auto& telemetry = session_.platform().telemetry();
-  for (const stack::MotorState& motor : stack.motors) {
-    if (motor.port >= kPorts) continue;
+  stack::for_each_wheel(stack.motors, [&](auto, const stack::MotorState& motor) {
+    if (motor.port >= kPorts) return;
     trace::PortMode mode = trace::PortMode::kOff;
     step.command_integral[motor.port] +=
         wire_value(motor.port, motor.command, telemetry.motors[motor.port].position_ticks, mode) * dt_s;
-  }
+  });
 }
 
 void Recorder::take_wire(std::uint64_t t_us) {
@@ -210,18 +212,16 @@ void Recorder::take_sample(std::uint64_t t_us) {
     sample.wheel_speed_rad_s.push_back(ground ? ground->wheel_speed_rad_s[i] : kUnknown);
   }
   const auto& telemetry = session_.platform().telemetry();
-  for (std::size_t i = 0; i < ports_.size(); ++i) {
-    const std::uint8_t port = ports_[i];
+  // In the order of ports_: the robot's wheels, as the trace header lists the ports.
+  stack::for_each_wheel(stack.motors, [&](auto, const stack::MotorState& motor) {
     trace::PortSample out;
-    const protocol::MotorTelemetry& readback = telemetry.motors[port];
-    const stack::MotorCommand command =
-        i < stack.motors.size() ? stack.motors[i].command : stack::MotorCommand::coast();
-    out.target = wire_value(port, command, readback.position_ticks, out.mode);
+    const protocol::MotorTelemetry& readback = telemetry.motors[motor.port];
+    out.target = wire_value(motor.port, motor.command, readback.position_ticks, out.mode);
     if (out.mode == trace::PortMode::kPosition) out.target += readback.position_ticks;
     out.bemf_counts = readback.bemf_counts;
     out.position_ticks = readback.position_ticks;
     sample.ports.push_back(out);
-  }
+  });
   samples_.push_back(std::move(sample));
 }
 

@@ -45,7 +45,7 @@ class Recorder {
   const Scenario& scenario_;
   session::RunSession& session_;
   StepStarted on_step_;
-  std::vector<std::uint8_t> ports_;  // robot motor ports, in the robot's wheel order
+  std::vector<std::uint8_t> ports_;  // robot motor ports, in the order of its wheels (wheels.hpp)
   std::uint64_t start_us_ = 0;       // emulator time at mission start
   trace::PoseWorld start_truth_;
   trace::PoseWorld last_truth_;      // at the previous tick, for the steps' truth paths

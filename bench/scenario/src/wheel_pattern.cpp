@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plant_wheels.hpp"
+
 namespace hil::bench::scenario {
 namespace {
 
@@ -148,25 +150,31 @@ std::vector<std::string> explain_commands(std::span<const std::optional<CommandS
 
 std::optional<std::string> explain_polarity(std::span<const WheelDirection> wheels,
                                             std::span<const CommandSign> commands,
-                                            std::span<const stack::MotorCalibration> motors,
+                                            const stack::Wheels<stack::MotorCalibration>& motors,
                                             std::span<const std::string> wheel_names) {
-  std::optional<std::size_t> against;
-  for (std::size_t i = 0; i < wheels.size() && i < motors.size(); ++i) {
-    const stack::MotorCalibration& motor = motors[i];
-    if (motor.port >= commands.size()) continue;
+  struct Disobeying {
+    std::size_t wheel;  // the plant's index
+    stack::MotorCalibration motor;
+  };
+  std::optional<Disobeying> against;
+  bool several = false;
+  stack::for_each_wheel(motors, [&](auto wheel, const stack::MotorCalibration& motor) {
+    const std::optional<std::size_t> i = detail::plant_wheel_index(wheel_names, wheel);
+    if (!i || *i >= wheels.size() || motor.port >= commands.size()) return;
     const int command = sign_of(commands[motor.port]) * (motor.inverted ? -1 : 1);
-    if (command == 0 || sign_of(wheels[i]) != -command) continue;
-    if (against) return std::nullopt;
-    against = i;
-  }
-  if (!against) return std::nullopt;
-  const stack::MotorCalibration& motor = motors[*against];
-  std::string name = wheel_names[*against];
+    if (command == 0 || sign_of(wheels[*i]) != -command) return;
+    several = several || against.has_value();
+    against = Disobeying{*i, motor};
+  });
+  if (!against || several) return std::nullopt;
+  const stack::MotorCalibration& motor = against->motor;
+  const WheelDirection turned = wheels[against->wheel];
+  std::string name = wheel_names[against->wheel];
   std::replace(name.begin(), name.end(), '_', '-');
-  return name + " turned " + to_string(wheels[*against]) + " while port " +
+  return name + " turned " + to_string(turned) + " while port " +
          std::to_string(motor.port) + " was commanded " + to_string(commands[motor.port]) +
          (motor.inverted ? " (declared inverted)" : "") + " to turn it " +
-         (sign_of(wheels[*against]) > 0 ? "backward" : "forward") +
+         (sign_of(turned) > 0 ? "backward" : "forward") +
          ": that motor runs reversed; check its polarity or its 'inverted' flag in the robot file";
 }
 

@@ -62,20 +62,13 @@ void InprocSession::step_link() {
 
 ConnectResult InprocSession::connect() {
   const std::uint64_t deadline_us = emulator_->now_us() + connect_timeout_us_;
-  const auto all_motors_reported = [this] {
-    for (const stack::MotorState& motor : runner_->state().motors) {
-      if (motor.port >= protocol::kMotorCount || !platform_->telemetry().motor_seen[motor.port]) {
-        return false;
-      }
-    }
-    return true;
-  };
   platform_->pump();
   while (emulator_->now_us() < deadline_us) {
     if (platform_->handshake() == HandshakeState::refused) {
       return ConnectResult{false, platform_->error()};
     }
-    if (platform_->handshake() == HandshakeState::agreed && all_motors_reported()) {
+    if (platform_->handshake() == HandshakeState::agreed &&
+        platform_->reported_by_every(runner_->state().motors)) {
       return ConnectResult{true, {}};
     }
     step_link();

@@ -213,6 +213,14 @@ void ProtocolPlatform::track_link_health() {
   was_healthy_ = healthy;
 }
 
+bool ProtocolPlatform::reported_by_every(const stack::Wheels<stack::MotorState>& motors) const {
+  bool all = true;
+  stack::for_each_wheel(motors, [&](auto, const stack::MotorState& motor) {
+    all = all && motor.port < protocol::kMotorCount && telemetry_.motor_seen[motor.port];
+  });
+  return all;
+}
+
 void ProtocolPlatform::command_motor(stack::MotorPort port, const stack::MotorCommand& command) {
   if (port < commands_.size()) {
     commands_[port] = command;

@@ -67,19 +67,13 @@ void RealtimeSession::serve_until(std::uint64_t deadline_us) {
 
 ConnectResult RealtimeSession::connect() {
   const std::uint64_t deadline_us = clock_->now_us() + connect_timeout_us_;
-  const auto all_motors_reported = [this] {
-    return std::all_of(runner_->state().motors.begin(), runner_->state().motors.end(),
-                       [this](const stack::MotorState& motor) {
-                         return motor.port < protocol::kMotorCount &&
-                                platform_->telemetry().motor_seen[motor.port];
-                       });
-  };
   platform_->pump();
   while (clock_->now_us() < deadline_us) {
     if (platform_->handshake() == HandshakeState::refused) return {false, platform_->error()};
     if (std::string broken = failure(); !broken.empty()) return {false, broken};
     const bool truth_ready = !control_ || control_->truth().has_value();
-    if (platform_->handshake() == HandshakeState::agreed && all_motors_reported() && truth_ready) {
+    if (platform_->handshake() == HandshakeState::agreed &&
+        platform_->reported_by_every(runner_->state().motors) && truth_ready) {
       return {true, {}};
     }
     serve_until(std::min(deadline_us, clock_->now_us() + kConnectSliceUs));

@@ -15,11 +15,6 @@ const RobotConfig kDefaults{};
 // The BemfOffset message's range (protocol/SPEC.md); standstill offsets are typically 20-40.
 constexpr std::int64_t kMaxBemfOffsetCounts = 500;
 
-std::vector<std::string> wheel_names(Drivetrain drivetrain) {
-  if (drivetrain == Drivetrain::differential) return {"left", "right"};
-  return {"front_left", "front_right", "back_left", "back_right"};
-}
-
 void read_geometry(Fields r, Geometry& g) {
   g.wheel_radius_m = r.quantity("wheel_radius", "m", Range::positive);
   g.wheelbase_m = r.quantity("wheelbase", "m", Range::positive);
@@ -41,7 +36,8 @@ void read_firmware(Fields r, FirmwareUnits& f) {
 
 void read_motors(Fields r, RobotConfig& c) {
   std::map<std::int64_t, std::string> port_owner;
-  for (const std::string& wheel : wheel_names(c.geometry.drivetrain)) {
+  c.motors = make_wheels<MotorCalibration>(c.geometry.drivetrain, [&](auto id) {
+    const std::string wheel(to_string(id));
     const bool present = r.has(wheel);
     Fields m = r.child(wheel, "motors.<wheel>");
     if (!present) {
@@ -60,8 +56,8 @@ void read_motors(Fields r, RobotConfig& c) {
     motor.bemf_offset_counts = static_cast<std::int32_t>(
         m.whole_quantity("bemf_offset", "counts", 0, kMaxBemfOffsetCounts, 0));
     m.finish();
-    c.motors.push_back(motor);
-  }
+    return motor;
+  });
   r.finish();
 }
 

@@ -2,6 +2,7 @@
 // so a missing header, library or dependency in the exported package fails this build or run.
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "hil/protocol/protocol.hpp"
 #include "hil/stack/kinematics.hpp"
@@ -24,14 +25,21 @@ int main() {
 
   const hil::stack::Kinematics mecanum(
       {hil::stack::Drivetrain::mecanum, 0.0375, 0.20, 0.18});
-  const auto wheels = mecanum.inverse({0.2, 0.0, 0.0});
-  // Forward travel: every wheel at vx / r.
-  for (Eigen::Index i = 0; i < wheels.size(); ++i) {
-    if (std::abs(wheels[i] - 0.2 / 0.0375) > 1e-12) {
-      std::puts("mecanum inverse kinematics wrong");
-      return 1;
-    }
+  const hil::stack::Wheels<double> wheels = mecanum.inverse({0.2, 0.0, 0.0});
+  if (hil::stack::drivetrain_of(wheels) != hil::stack::Drivetrain::mecanum) {
+    std::puts("mecanum inverse kinematics gave another drivetrain's wheels");
+    return 1;
   }
+  // Forward travel: every wheel at vx / r.
+  bool right = true;
+  hil::stack::for_each_wheel(wheels, [&](auto wheel, double rad_s) {
+    if (std::abs(rad_s - 0.2 / 0.0375) > 1e-12) {
+      std::printf("mecanum inverse kinematics wrong on %s\n",
+                  std::string(hil::stack::to_string(wheel)).c_str());
+      right = false;
+    }
+  });
+  if (!right) return 1;
   std::puts("consumer: protocol and stack from the installed package work");
   return 0;
 }

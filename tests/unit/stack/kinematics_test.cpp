@@ -7,6 +7,7 @@
 
 #include <array>
 #include <stdexcept>
+#include <variant>
 
 namespace hil::stack {
 namespace {
@@ -17,17 +18,33 @@ constexpr double kExact = 1e-12;
 Geometry mecanum_geometry() { return {Drivetrain::mecanum, 0.05, 0.2, 0.3}; }  // L = 0.25 m
 Geometry differential_geometry() { return {Drivetrain::differential, 0.05, 0.3, 0.0}; }
 
+MecanumWheels<double> mecanum_wheels(double front_left, double front_right, double back_left,
+                                     double back_right) {
+  MecanumWheels<double> w;
+  w[MecanumWheel::front_left] = front_left;
+  w[MecanumWheel::front_right] = front_right;
+  w[MecanumWheel::back_left] = back_left;
+  w[MecanumWheel::back_right] = back_right;
+  return w;
+}
+
+DifferentialWheels<double> differential_wheels(double left, double right) {
+  DifferentialWheels<double> w;
+  w[DifferentialWheel::left] = left;
+  w[DifferentialWheel::right] = right;
+  return w;
+}
+
 struct InverseRow {
   ChassisVelocity chassis;
-  std::array<double, 4> wheels_rad_s;
+  Wheels<double> wheels_rad_s;
 };
 
-void expect_wheels(const WheelVector& actual, const std::array<double, 4>& expected,
-                   Eigen::Index count) {
-  ASSERT_EQ(actual.size(), count);
-  for (Eigen::Index i = 0; i < count; ++i) {
-    EXPECT_NEAR(actual(i), expected[static_cast<std::size_t>(i)], kExact) << "wheel " << i;
-  }
+void expect_wheels(const Wheels<double>& actual, const Wheels<double>& expected) {
+  ASSERT_EQ(drivetrain_of(actual), drivetrain_of(expected));
+  for_each_wheel(expected, [&](auto wheel, double expected_rad_s) {
+    EXPECT_NEAR(at(actual, wheel), expected_rad_s, kExact) << "wheel " << to_string(wheel);
+  });
 }
 
 void expect_chassis(const ChassisVelocity& actual, const ChassisVelocity& expected) {
@@ -36,50 +53,44 @@ void expect_chassis(const ChassisVelocity& actual, const ChassisVelocity& expect
   EXPECT_NEAR(actual.wz_rad_s, expected.wz_rad_s, kExact);
 }
 
-// Wheel order front-left, front-right, back-left, back-right; r = 0.05 m, L = 0.25 m.
+// mecanum_wheels(front-left, front-right, back-left, back-right); r = 0.05 m, L = 0.25 m.
 const std::array<InverseRow, 5> kMecanumTable{{
-    {{0.1, 0.0, 0.0}, {2.0, 2.0, 2.0, 2.0}},
-    {{0.0, 0.1, 0.0}, {2.0, -2.0, -2.0, 2.0}},
-    {{0.0, 0.0, 1.0}, {-5.0, 5.0, -5.0, 5.0}},
-    {{0.1, 0.05, 0.2}, {2.0, 2.0, 0.0, 4.0}},
-    {{-0.05, 0.1, -0.4}, {3.0, -5.0, -1.0, -1.0}},
+    {{0.1, 0.0, 0.0}, mecanum_wheels(2.0, 2.0, 2.0, 2.0)},
+    {{0.0, 0.1, 0.0}, mecanum_wheels(2.0, -2.0, -2.0, 2.0)},
+    {{0.0, 0.0, 1.0}, mecanum_wheels(-5.0, 5.0, -5.0, 5.0)},
+    {{0.1, 0.05, 0.2}, mecanum_wheels(2.0, 2.0, 0.0, 4.0)},
+    {{-0.05, 0.1, -0.4}, mecanum_wheels(3.0, -5.0, -1.0, -1.0)},
 }};
 
-// Wheel order left, right; r = 0.05 m, wheelbase 0.3 m.
+// differential_wheels(left, right); r = 0.05 m, wheelbase 0.3 m.
 const std::array<InverseRow, 4> kDifferentialTable{{
-    {{0.1, 0.0, 0.0}, {2.0, 2.0}},
-    {{0.0, 0.0, 1.0}, {-3.0, 3.0}},
-    {{0.2, 0.0, 0.5}, {2.5, 5.5}},
-    {{-0.1, 0.0, -2.0}, {4.0, -8.0}},
+    {{0.1, 0.0, 0.0}, differential_wheels(2.0, 2.0)},
+    {{0.0, 0.0, 1.0}, differential_wheels(-3.0, 3.0)},
+    {{0.2, 0.0, 0.5}, differential_wheels(2.5, 5.5)},
+    {{-0.1, 0.0, -2.0}, differential_wheels(4.0, -8.0)},
 }};
 
 TEST(MecanumKinematics, InverseMatchesSeedTable) {
   const Kinematics k(mecanum_geometry());
-  for (const InverseRow& row : kMecanumTable) expect_wheels(k.inverse(row.chassis), row.wheels_rad_s, 4);
+  for (const InverseRow& row : kMecanumTable) expect_wheels(k.inverse(row.chassis), row.wheels_rad_s);
 }
 
 TEST(MecanumKinematics, ForwardMatchesSeedTable) {
   const Kinematics k(mecanum_geometry());
-  for (const InverseRow& row : kMecanumTable) {
-    WheelVector w(4);
-    w << row.wheels_rad_s[0], row.wheels_rad_s[1], row.wheels_rad_s[2], row.wheels_rad_s[3];
-    expect_chassis(k.forward(w), row.chassis);
-  }
+  for (const InverseRow& row : kMecanumTable) expect_chassis(k.forward(row.wheels_rad_s), row.chassis);
 }
 
 TEST(DifferentialKinematics, InverseMatchesSeedTable) {
   const Kinematics k(differential_geometry());
   for (const InverseRow& row : kDifferentialTable) {
-    expect_wheels(k.inverse(row.chassis), row.wheels_rad_s, 2);
+    expect_wheels(k.inverse(row.chassis), row.wheels_rad_s);
   }
 }
 
 TEST(DifferentialKinematics, ForwardMatchesSeedTableAndHasNoLateralMotion) {
   const Kinematics k(differential_geometry());
   for (const InverseRow& row : kDifferentialTable) {
-    WheelVector w(2);
-    w << row.wheels_rad_s[0], row.wheels_rad_s[1];
-    expect_chassis(k.forward(w), row.chassis);
+    expect_chassis(k.forward(row.wheels_rad_s), row.chassis);
   }
 }
 
@@ -100,7 +111,7 @@ TEST(Kinematics, InverseThenForwardIsIdentity) {
 struct SignRow {
   const char* motion;
   ChassisVelocity chassis;
-  std::array<int, 4> signs;  // front-left, front-right, back-left, back-right
+  MecanumWheels<double> signs;
 };
 
 int sign_of(double value) {
@@ -110,22 +121,21 @@ int sign_of(double value) {
 
 TEST(MecanumKinematics, WheelSignPatterns) {
   const std::array<SignRow, 8> rows{{
-      {"forward", {0.1, 0, 0}, {1, 1, 1, 1}},
-      {"backward", {-0.1, 0, 0}, {-1, -1, -1, -1}},
-      {"strafe right", {0, 0.1, 0}, {1, -1, -1, 1}},
-      {"strafe left", {0, -0.1, 0}, {-1, 1, 1, -1}},
-      {"turn left (CCW)", {0, 0, 1.0}, {-1, 1, -1, 1}},
-      {"turn right (CW)", {0, 0, -1.0}, {1, -1, 1, -1}},
-      {"diagonal forward-right", {0.1, 0.1, 0}, {1, 0, 0, 1}},
-      {"diagonal forward-left", {0.1, -0.1, 0}, {0, 1, 1, 0}},
+      {"forward", {0.1, 0, 0}, mecanum_wheels(1, 1, 1, 1)},
+      {"backward", {-0.1, 0, 0}, mecanum_wheels(-1, -1, -1, -1)},
+      {"strafe right", {0, 0.1, 0}, mecanum_wheels(1, -1, -1, 1)},
+      {"strafe left", {0, -0.1, 0}, mecanum_wheels(-1, 1, 1, -1)},
+      {"turn left (CCW)", {0, 0, 1.0}, mecanum_wheels(-1, 1, -1, 1)},
+      {"turn right (CW)", {0, 0, -1.0}, mecanum_wheels(1, -1, 1, -1)},
+      {"diagonal forward-right", {0.1, 0.1, 0}, mecanum_wheels(1, 0, 0, 1)},
+      {"diagonal forward-left", {0.1, -0.1, 0}, mecanum_wheels(0, 1, 1, 0)},
   }};
   const Kinematics k(mecanum_geometry());
   for (const SignRow& row : rows) {
-    const WheelVector w = k.inverse(row.chassis);
-    for (Eigen::Index i = 0; i < 4; ++i) {
-      EXPECT_EQ(sign_of(w(i)), row.signs[static_cast<std::size_t>(i)])
-          << row.motion << ", wheel " << i;
-    }
+    const Wheels<double> w = k.inverse(row.chassis);
+    row.signs.for_each([&](MecanumWheel wheel, double sign) {
+      EXPECT_EQ(sign_of(at(w, wheel)), sign) << row.motion << ", wheel " << to_string(wheel);
+    });
   }
 }
 
@@ -164,10 +174,10 @@ TEST(KinematicsHeuristics, WrongWheelbaseOrTrackWidthScalesOnlyTurns) {
 
 TEST(Kinematics, DesaturationScalesAllWheelsByOneFactor) {
   const Kinematics k(mecanum_geometry());
-  const WheelVector raw = k.inverse({0.2, 0.1, 0.4});  // {4, 4, 0, 8}: 8 rad/s is too fast
-  const WheelVector limited = desaturate(raw, 4.0);
-  EXPECT_NEAR(limited.cwiseAbs().maxCoeff(), 4.0, kExact);
-  for (Eigen::Index i = 0; i < 4; ++i) EXPECT_NEAR(limited(i), raw(i) * 0.5, kExact);
+  const Wheels<double> raw = k.inverse({0.2, 0.1, 0.4});  // {4, 4, 0, 8}: 8 rad/s is too fast
+  const Wheels<double> limited = desaturate(raw, 4.0);
+  // back-right, the fastest, at the limit, and every wheel by the same factor
+  expect_wheels(limited, mecanum_wheels(2.0, 2.0, 0.0, 4.0));
   // The chassis direction is kept: same motion at half the speed.
   const ChassisVelocity slowed = k.forward(limited);
   expect_chassis(slowed, {0.1, 0.05, 0.2});
@@ -176,18 +186,21 @@ TEST(Kinematics, DesaturationScalesAllWheelsByOneFactor) {
 }
 
 TEST(Kinematics, SpeedModeDrivesDominantWheelAtFullPwm) {
-  WheelVector w(4);
-  w << 2.0, -1.0, 0.5, 4.0;
-  const WheelVector pwm = speed_mode_pwm_percent(w);
-  EXPECT_DOUBLE_EQ(pwm(3), 100.0);
-  EXPECT_DOUBLE_EQ(pwm(0), 50.0);
-  EXPECT_DOUBLE_EQ(pwm(1), -25.0);
-  EXPECT_DOUBLE_EQ(pwm(2), 13.0);  // 12.5 rounds away from zero
-  WheelVector reverse(2);
-  reverse << -3.0, -1.5;
-  EXPECT_DOUBLE_EQ(speed_mode_pwm_percent(reverse)(0), -100.0);
-  EXPECT_DOUBLE_EQ(speed_mode_pwm_percent(reverse)(1), -50.0);
-  EXPECT_EQ(speed_mode_pwm_percent(WheelVector::Zero(4)), WheelVector::Zero(4));
+  // 12.5 % on back-left rounds away from zero
+  expect_wheels(speed_mode_pwm_percent(mecanum_wheels(2.0, -1.0, 0.5, 4.0)),
+                mecanum_wheels(50.0, -25.0, 13.0, 100.0));
+  expect_wheels(speed_mode_pwm_percent(differential_wheels(-3.0, -1.5)),
+                differential_wheels(-100.0, -50.0));
+  const Wheels<double> stopped = mecanum_wheels(0.0, 0.0, 0.0, 0.0);
+  EXPECT_EQ(speed_mode_pwm_percent(stopped), stopped);
+}
+
+TEST(Kinematics, ForwardRefusesTheOtherDrivetrainsWheels) {
+  EXPECT_THROW((void)Kinematics(mecanum_geometry()).forward(differential_wheels(1.0, 1.0)),
+               std::invalid_argument);
+  EXPECT_THROW(
+      (void)Kinematics(differential_geometry()).forward(mecanum_wheels(1.0, 1.0, 1.0, 1.0)),
+      std::invalid_argument);
 }
 
 TEST(Kinematics, RejectsNonPositiveGeometry) {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "hil/stack/dsl.hpp"
 #include "mission_fixture.hpp"
@@ -132,7 +134,7 @@ TEST(ClosedLoop, CrossTrackCorrectionHoldsTheLineWithAWeakWheel) {
     // The firmware's own velocity loop would hide the weakness; make the wheel weak at the shaft
     // after the firmware, which the double models as a gain on the achieved speed.
     MissionFixture f(robot);
-    f.platform.wheel_gain[0] = 0.8;
+    at(f.platform.wheel_gain, MecanumWheel::front_left) = 0.8;
     const StepResult result = f.run(strafe_right({.cm = 40}));
     EXPECT_EQ(result.reason, TerminationReason::distance_reached) << result.message;
     return std::abs(f.platform.pose().x_m);
@@ -152,18 +154,34 @@ TEST(ClosedLoop, InvertedMotorsReceiveNegatedTargets) {
     (void)f.runner.tick();
   }
   const StackState& s = f.runner.state();
-  ASSERT_EQ(s.motors.size(), 4U);
-  for (const MotorState& m : s.motors) EXPECT_GT(m.target_rad_s, 1.0) << int{m.port};
-  EXPECT_GT(s.motors[0].command.velocity_units_s, 0.0);  // front-left, not inverted
-  EXPECT_LT(s.motors[1].command.velocity_units_s, 0.0);  // front-right, inverted
-  EXPECT_GT(s.motors[2].command.velocity_units_s, 0.0);  // back-left
-  EXPECT_LT(s.motors[3].command.velocity_units_s, 0.0);  // back-right, inverted
+  const auto& motors = std::get<MecanumWheels<MotorState>>(s.motors);
+  motors.for_each([](MecanumWheel, const MotorState& m) { EXPECT_GT(m.target_rad_s, 1.0) << int{m.port}; });
+  EXPECT_GT(motors[MecanumWheel::front_left].command.velocity_units_s, 0.0);  // not inverted
+  EXPECT_LT(motors[MecanumWheel::front_right].command.velocity_units_s, 0.0);  // inverted
+  EXPECT_GT(motors[MecanumWheel::back_left].command.velocity_units_s, 0.0);
+  EXPECT_LT(motors[MecanumWheel::back_right].command.velocity_units_s, 0.0);  // inverted
   EXPECT_GT(s.plan.vx_m_s, 0.1);
   EXPECT_EQ(s.active_step, "drive_forward(cm=50)");
   EXPECT_GT(s.pose_world.x_m, 0.05);
   // The robot really moves forward: the plant agrees with the stack's sign handling.
   EXPECT_GT(f.platform.pose().x_m, 0.05);
-  EXPECT_EQ(f.platform.bemf_offset(1), 33);  // calibration sent at start
+  EXPECT_EQ(f.platform.bemf_offset(MecanumWheel::front_right), 33);  // calibration sent at start
+}
+
+// The robot's geometry and its motors name the same drivetrain, or the runner is not built.
+TEST(ClosedLoop, RunnerRefusesMotorsOfTheOtherDrivetrain) {
+  RobotConfig robot = differential_robot();
+  robot.motors = mecanum_robot().motors;
+  testing::KinematicPlatform platform(differential_robot());
+  try {
+    const Runner runner(platform, robot);
+    ADD_FAILURE() << "a differential robot with four mecanum motors was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "the geometry is differential but the motors are a mecanum drivetrain's"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ClosedLoop, PositionGlitchIsRejectedCountedAndDoesNotMoveTheGoal) {
@@ -173,11 +191,11 @@ TEST(ClosedLoop, PositionGlitchIsRejectedCountedAndDoesNotMoveTheGoal) {
     f.platform.advance(0.01);
     (void)f.runner.tick();
   }
-  f.platform.inject_position_jump(0, 50000.0);  // ~25 wheel revolutions in one sample
+  f.platform.inject_position_jump(MecanumWheel::front_left, 50000.0);  // ~25 wheel revolutions in one sample
   (void)testing::run_mission(f.runner, f.platform, 10.0);
   const StackState& s = f.runner.state();
-  EXPECT_EQ(s.motors[0].rejected_jumps, 1U);
-  EXPECT_EQ(s.motors[1].rejected_jumps, 0U);
+  EXPECT_EQ(at(s.motors, MecanumWheel::front_left).rejected_jumps, 1U);
+  EXPECT_EQ(at(s.motors, MecanumWheel::front_right).rejected_jumps, 0U);
   EXPECT_EQ(s.finished_steps.back().reason, TerminationReason::distance_reached);
   // The glitched sample is dropped and that wheel's filter restarts from zero, so the odometry
   // under-counts a little of that wheel's quarter share (measured 0.9 mm), on top of the 2 mm
@@ -188,7 +206,7 @@ TEST(ClosedLoop, PositionGlitchIsRejectedCountedAndDoesNotMoveTheGoal) {
 TEST(ClosedLoop, SameMissionGivesBitIdenticalTraces) {
   auto trace = [] {
     MissionFixture f(mecanum_robot());
-    f.platform.wheel_gain[1] = 0.9;
+    at(f.platform.wheel_gain, MecanumWheel::front_right) = 0.9;
     f.runner.start(seq({drive_angle(-60, {.cm = 20}), turn_left({.degrees = 45}),
                         strafe_right({.until = after_seconds(1)})}));
     std::vector<double> values;
@@ -198,7 +216,7 @@ TEST(ClosedLoop, SameMissionGivesBitIdenticalTraces) {
       const StackState& s = f.runner.state();
       values.insert(values.end(), {s.pose_world.x_m, s.pose_world.y_m, s.pose_world.heading_rad,
                                    s.plan.vx_m_s, s.plan.vy_m_s, s.plan.wz_rad_s});
-      for (const MotorState& m : s.motors) values.push_back(m.command.velocity_units_s);
+      for_each_wheel(s.motors, [&](auto, const MotorState& m) { values.push_back(m.command.velocity_units_s); });
     }
     return values;
   };
@@ -257,7 +275,7 @@ TEST(ClosedLoop, StallMidwayStopsTheRobot) {
   const StepResult& result = f.runner.state().finished_steps.back();
   EXPECT_EQ(result.reason, TerminationReason::stalled) << result.message;
   EXPECT_GT(result.final_error, 0.3);
-  for (const MotorState& m : f.runner.state().motors) EXPECT_EQ(m.target_rad_s, 0.0);
+  for_each_wheel(f.runner.state().motors, [](auto, const MotorState& m) { EXPECT_EQ(m.target_rad_s, 0.0); });
 }
 
 
@@ -280,7 +298,9 @@ TEST(ClosedLoop, WheelsSlippingAtAWallStillEndTheStepStalled) {
     EXPECT_EQ(result.reason, TerminationReason::stalled) << step.name() << ": " << result.message;
     // 1.5 s of driving, then 0.3 s of stall_duration and a few ticks for the estimate to fall.
     EXPECT_LT(result.duration_s, 2.0) << step.name();
-    for (const MotorState& m : f.runner.state().motors) EXPECT_EQ(m.target_rad_s, 0.0) << step.name();
+    for_each_wheel(f.runner.state().motors, [&](auto wheel, const MotorState& m) {
+      EXPECT_EQ(m.target_rad_s, 0.0) << step.name() << ", " << to_string(wheel);
+    });
   }
 }
 

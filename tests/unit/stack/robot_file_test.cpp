@@ -60,12 +60,13 @@ TEST(RobotFile, MecanumFixtureLoadsWithUnitsConverted) {
   EXPECT_NEAR(c.geometry.wheel_radius_m, 0.0375, kExact);
   EXPECT_NEAR(c.geometry.wheelbase_m, 0.160, kExact);
   EXPECT_NEAR(c.geometry.track_width_m, 0.180, kExact);
-  ASSERT_EQ(c.motors.size(), 4U);
-  EXPECT_EQ(c.motors[1].port, 1);
-  EXPECT_FALSE(c.motors[1].inverted);  // the fixture plant turns every wheel forward on +duty
-  EXPECT_NEAR(c.motors[1].ticks_to_rad, 0.00316, kExact);
-  EXPECT_NEAR(c.motors[3].ticks_to_rad, 0.00305, kExact);
-  EXPECT_EQ(c.motors[3].bemf_offset_counts, 36);
+  ASSERT_EQ(drivetrain_of(c.motors), Drivetrain::mecanum);
+  const MotorCalibration& front_right = at(c.motors, MecanumWheel::front_right);
+  EXPECT_EQ(front_right.port, 1);
+  EXPECT_FALSE(front_right.inverted);  // the fixture plant turns every wheel forward on +duty
+  EXPECT_NEAR(front_right.ticks_to_rad, 0.00316, kExact);
+  EXPECT_NEAR(at(c.motors, MecanumWheel::back_right).ticks_to_rad, 0.00305, kExact);
+  EXPECT_EQ(at(c.motors, MecanumWheel::back_right).bemf_offset_counts, 36);
   EXPECT_NEAR(c.encoder.jump_limit_rad, 10.0 * std::numbers::pi, kExact);
   EXPECT_NEAR(c.limits.deceleration_m_s2, 0.3, kExact);
   EXPECT_NEAR(c.completion.angle_tolerance_rad, 2.0 * std::numbers::pi / 180.0, kExact);
@@ -80,9 +81,9 @@ TEST(RobotFile, DifferentialFixtureUsesV17UnitsAndDefaults) {
   EXPECT_EQ(c.geometry.drivetrain, Drivetrain::differential);
   EXPECT_EQ(c.firmware.velocity_unit, VelocityUnit::ticks_per_sample);
   EXPECT_NEAR(c.firmware.bemf_sample_rate_hz, 200.0, kExact);
-  ASSERT_EQ(c.motors.size(), 2U);
-  EXPECT_EQ(c.motors[1].port, 3);
-  EXPECT_NEAR(c.motors[0].ticks_to_rad, 1.8e-5, kExact);
+  ASSERT_EQ(drivetrain_of(c.motors), Drivetrain::differential);
+  EXPECT_EQ(at(c.motors, DifferentialWheel::right).port, 3);
+  EXPECT_NEAR(at(c.motors, DifferentialWheel::left).ticks_to_rad, 1.8e-5, kExact);
   EXPECT_NEAR(c.drive[2].kp, 0.2, kExact);
   const RobotConfig defaults;
   EXPECT_EQ(c.motion.distance.kp, defaults.motion.distance.kp);  // not in the file: default

@@ -62,7 +62,7 @@ TEST(SpeedMode, UntilConditionsThatNeedTheWheelsAreRejected) {
 
 TEST(SpeedMode, UntilStepsRunOnPwmAndHoldHeadingFromTheImu) {
   MissionFixture f(mecanum_robot());
-  f.platform.wheel_gain[0] = 0.8;  // a weak front-left wheel would turn the robot
+  at(f.platform.wheel_gain, MecanumWheel::front_left) = 0.8;  // a weak front-left wheel would turn the robot
   const StepResult r = f.run(seq({set_speed_mode(true), drive_forward({.until = after_seconds(2)}),
                                   set_speed_mode(false), drive_forward({.cm = 10})}));
   EXPECT_EQ(r.reason, TerminationReason::completed) << r.message;
@@ -84,14 +84,15 @@ TEST(SpeedMode, CommandsAreOpenLoopPwmWithTheDominantWheelAtFullScale) {
     (void)f.runner.tick();
   }
   double peak = 0.0;
-  for (const MotorState& m : f.runner.state().motors) {
+  const Wheels<MotorState>& motors = f.runner.state().motors;
+  for_each_wheel(motors, [&](auto, const MotorState& m) {
     EXPECT_EQ(m.command.mode, MotorMode::pwm);
     peak = std::max(peak, std::abs(m.command.pwm_percent));
-  }
+  });
   EXPECT_EQ(peak, 100.0);
   // Strafe right: front-left +, front-right - (inverted wiring: + on the wire).
-  EXPECT_GT(f.runner.state().motors[0].command.pwm_percent, 0.0);
-  EXPECT_GT(f.runner.state().motors[1].command.pwm_percent, 0.0);
+  EXPECT_GT(at(motors, MecanumWheel::front_left).command.pwm_percent, 0.0);
+  EXPECT_GT(at(motors, MecanumWheel::front_right).command.pwm_percent, 0.0);
   EXPECT_LT(f.platform.pose().y_m, -0.02);
 }
 

@@ -147,7 +147,7 @@ TEST(Steps, StallDetectedConditionOnOneMotor) {
     (void)f.runner.tick();
   }
   EXPECT_EQ(f.runner.state().run, RunState::running);
-  f.platform.wheel_gain[2] = 0.0;  // back-left (port 2) seizes
+  at(f.platform.wheel_gain, MecanumWheel::back_left) = 0.0;  // back-left (port 2) seizes
   (void)testing::run_mission(f.runner, f.platform, 2.0);
   const StepResult& r = f.runner.state().finished_steps.back();
   EXPECT_EQ(r.reason, TerminationReason::condition_met);
@@ -244,7 +244,7 @@ TEST(Steps, TimeoutStopsAStepStillRunning) {
   const StepResult& inner = f.runner.state().finished_steps.front();
   EXPECT_EQ(inner.reason, TerminationReason::timeout);
   EXPECT_GT(inner.final_error, 0.7);  // about 15 cm done of 100
-  for (const MotorState& m : f.runner.state().motors) EXPECT_EQ(m.target_rad_s, 0.0);
+  for_each_wheel(f.runner.state().motors, [](auto, const MotorState& m) { EXPECT_EQ(m.target_rad_s, 0.0); });
 }
 
 TEST(Steps, TimeoutPassesThroughAFinishedStep) {
@@ -268,8 +268,8 @@ TEST(Steps, LinkLossEndsTheMissionAndCoastsTheMotors) {
   EXPECT_EQ(all[0].reason, TerminationReason::link_lost);
   EXPECT_EQ(all[1].reason, TerminationReason::link_lost);
   EXPECT_NE(all[1].message.find("link to the firmware lost"), std::string::npos);
-  for (std::size_t wheel = 0; wheel < 4; ++wheel) {
-    EXPECT_EQ(f.platform.last_command(wheel), MotorCommand::coast());
+  for (const MecanumWheel wheel : WheelsOf<MecanumWheel>::kAll) {
+    EXPECT_EQ(f.platform.last_command(wheel), MotorCommand::coast()) << to_string(wheel);
   }
 }
 

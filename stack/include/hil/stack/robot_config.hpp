@@ -7,11 +7,10 @@
 #include <cstdint>
 #include <numbers>
 #include <string>
-#include <vector>
+
+#include "hil/stack/wheels.hpp"
 
 namespace hil::stack {
-
-enum class Drivetrain : std::uint8_t { differential, mecanum };
 
 struct Geometry {
   Drivetrain drivetrain = Drivetrain::mecanum;
@@ -112,9 +111,8 @@ struct RobotConfig {
   std::string name;
   Geometry geometry;
   FirmwareUnits firmware;
-  // In the drivetrain's wheel order: left, right (differential) or
-  // front-left, front-right, back-left, back-right (mecanum).
-  std::vector<MotorCalibration> motors;
+  // One motor per wheel of geometry.drivetrain.
+  Wheels<MotorCalibration> motors = MecanumWheels<MotorCalibration>{};
   EncoderFilter encoder;
   std::array<AxisGains, 3> drive{};  // vx, vy, wz
   MotionGains motion;

@@ -18,6 +18,7 @@
 #include "hil/stack/robot_config.hpp"
 #include "hil/stack/step.hpp"
 #include "hil/stack/velocity_observer.hpp"
+#include "hil/stack/wheels.hpp"
 
 namespace hil::stack {
 
@@ -40,7 +41,7 @@ struct StackState {
   ChassisVelocity plan;      // the motion layer's setpoint
   ChassisVelocity command;   // after the drive layer
   ChassisVelocity measured;  // vx, vy from the wheels, wz from the IMU
-  std::vector<MotorState> motors;  // in the drivetrain's wheel order
+  Wheels<MotorState> motors;
   std::string active_step;         // innermost running step(s), " | "-separated
   std::vector<StepResult> finished_steps;  // in the order they ended, children before parents
   bool speed_mode_active = false;
@@ -68,7 +69,7 @@ class Runner {
   Platform& platform_;
   RobotConfig config_;
   Kinematics kinematics_;
-  std::vector<MotorAdapter> adapters_;
+  Wheels<MotorAdapter> adapters_;
   Drive drive_;
   Odometry odometry_;
   VelocityObserver observer_;

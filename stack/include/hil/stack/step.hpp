@@ -15,6 +15,7 @@
 #include "hil/stack/motion.hpp"
 #include "hil/stack/platform.hpp"
 #include "hil/stack/robot_config.hpp"
+#include "hil/stack/wheels.hpp"
 
 namespace hil::stack {
 
@@ -56,8 +57,7 @@ struct TickFeedback {
   MotionFeedback motion;
   double path_length_m = 0.0;  // since odometry reset
   double rotation_rad = 0.0;   // absolute, since odometry reset
-  std::array<WheelSnapshot, 4> wheels{};
-  std::size_t wheel_count = 0;
+  Wheels<WheelSnapshot> wheels;
   bool speed_mode_active = false;
 };
 

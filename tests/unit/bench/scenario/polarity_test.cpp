@@ -15,15 +15,33 @@ using W = WheelDirection;
 const std::vector<std::string> kDifferential = {"left", "right"};
 const std::vector<std::string> kMecanum = {"front_left", "front_right", "back_left", "back_right"};
 
-std::vector<stack::MotorCalibration> motors(std::vector<std::pair<std::uint8_t, bool>> ports) {
-  std::vector<stack::MotorCalibration> out;
-  for (const auto& [port, inverted] : ports) {
-    stack::MotorCalibration motor;
-    motor.port = port;
-    motor.inverted = inverted;
-    out.push_back(motor);
-  }
-  return out;
+struct Wired {
+  std::uint8_t port;
+  bool inverted = false;
+};
+
+stack::MotorCalibration motor(Wired wired) {
+  stack::MotorCalibration motor;
+  motor.port = wired.port;
+  motor.inverted = wired.inverted;
+  return motor;
+}
+
+stack::Wheels<stack::MotorCalibration> differential(Wired left, Wired right) {
+  stack::DifferentialWheels<stack::MotorCalibration> motors;
+  motors[stack::DifferentialWheel::left] = motor(left);
+  motors[stack::DifferentialWheel::right] = motor(right);
+  return motors;
+}
+
+stack::Wheels<stack::MotorCalibration> mecanum(Wired front_left, Wired front_right, Wired back_left,
+                                               Wired back_right) {
+  stack::MecanumWheels<stack::MotorCalibration> motors;
+  motors[stack::MecanumWheel::front_left] = motor(front_left);
+  motors[stack::MecanumWheel::front_right] = motor(front_right);
+  motors[stack::MecanumWheel::back_left] = motor(back_left);
+  motors[stack::MecanumWheel::back_right] = motor(back_right);
+  return motors;
 }
 
 TEST(Polarity, NamesTheReversedMotorWhileTheStackFightsIt) {
@@ -31,7 +49,7 @@ TEST(Polarity, NamesTheReversedMotorWhileTheStackFightsIt) {
   // left wheel backwards too, so both wheels are "wrong" but only the right one disobeys.
   const std::vector<W> wheels = {W::backward, W::backward};
   const std::vector<C> commands = {C::negative, C::positive, C::zero, C::zero};
-  const auto finding = explain_polarity(wheels, commands, motors({{0, false}, {1, false}}), kDifferential);
+  const auto finding = explain_polarity(wheels, commands, differential({0}, {1}), kDifferential);
   ASSERT_TRUE(finding.has_value());
   EXPECT_THAT(*finding, HasSubstr("right turned backward while port 1 was commanded positive"));
   EXPECT_THAT(*finding, HasSubstr("'inverted' flag"));
@@ -42,9 +60,21 @@ TEST(Polarity, FollowsTheRobotFilesPorts) {
   const std::vector<W> wheels = {W::forward, W::forward, W::backward, W::forward};
   const std::vector<C> commands = {C::positive, C::positive, C::positive, C::positive};
   const auto finding = explain_polarity(
-      wheels, commands, motors({{2, false}, {0, false}, {3, false}, {1, false}}), kMecanum);
+      wheels, commands, mecanum({2}, {0}, {3}, {1}), kMecanum);
   ASSERT_TRUE(finding.has_value());
   EXPECT_THAT(*finding, HasSubstr("back-left turned backward while port 3 was commanded positive"));
+}
+
+TEST(Polarity, PairsTheRobotsMotorWithThePlantsWheelOfTheSameName) {
+  // The plant lists its wheels in an order of its own: back_left is its first wheel.
+  const std::vector<std::string> plant_names = {"back_left", "front_left", "front_right",
+                                                "back_right"};
+  const std::vector<W> wheels = {W::backward, W::forward, W::forward, W::forward};
+  const std::vector<C> commands = {C::positive, C::positive, C::positive, C::positive};
+  const auto finding =
+      explain_polarity(wheels, commands, mecanum({0}, {1}, {2}, {3}), plant_names);
+  ASSERT_TRUE(finding.has_value());
+  EXPECT_THAT(*finding, HasSubstr("back-left turned backward while port 2 was commanded positive"));
 }
 
 TEST(Polarity, DeclaredInversionIsObeyed) {
@@ -52,7 +82,7 @@ TEST(Polarity, DeclaredInversionIsObeyed) {
   const std::vector<W> wheels = {W::forward, W::forward, W::forward, W::forward};
   const std::vector<C> commands = {C::positive, C::negative, C::positive, C::negative};
   EXPECT_FALSE(explain_polarity(wheels, commands,
-                                motors({{0, false}, {1, true}, {2, false}, {3, true}}), kMecanum));
+                                mecanum({0}, {1, true}, {2}, {3, true}), kMecanum));
 }
 
 TEST(Polarity, SwappedPortsAreNotOneReversedMotor) {
@@ -60,14 +90,14 @@ TEST(Polarity, SwappedPortsAreNotOneReversedMotor) {
   const std::vector<W> wheels = {W::forward, W::forward, W::backward, W::backward};
   const std::vector<C> commands = {C::positive, C::negative, C::negative, C::positive};
   EXPECT_FALSE(explain_polarity(wheels, commands,
-                                motors({{0, false}, {1, false}, {2, false}, {3, false}}), kMecanum));
+                                mecanum({0}, {1}, {2}, {3}), kMecanum));
 }
 
 TEST(Polarity, StillWheelsAndIdlePortsSayNothing) {
   // A blocked wheel stays still under its command: that is a stall, not a reversal.
   const std::vector<W> wheels = {W::still, W::forward};
   const std::vector<C> commands = {C::positive, C::positive, C::zero, C::zero};
-  EXPECT_FALSE(explain_polarity(wheels, commands, motors({{0, false}, {1, false}}), kDifferential));
+  EXPECT_FALSE(explain_polarity(wheels, commands, differential({0}, {1}), kDifferential));
 }
 
 }  // namespace

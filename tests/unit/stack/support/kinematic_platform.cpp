@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "hil/stack/kinematics.hpp"
 #include "hil/stack/robot_file.hpp"
@@ -10,15 +11,23 @@
 namespace hil::stack::testing {
 
 KinematicPlatform::KinematicPlatform(const RobotConfig& truth)
-    : wheel_gain(truth.motors.size(), 1.0), truth_(truth) {
-  for (const MotorCalibration& calibration : truth.motors) wheels_.push_back({calibration, {}});
+    : wheel_gain(map_wheels(truth.motors, [](auto, const MotorCalibration&) { return 1.0; })),
+      truth_(truth),
+      wheels_(map_wheels(truth.motors, [](auto, const MotorCalibration& calibration) {
+        return Wheel{calibration, {}};
+      })) {}
+
+const KinematicPlatform::Wheel& KinematicPlatform::on_port(MotorPort port) const {
+  const Wheel* found = nullptr;
+  for_each_wheel(wheels_, [&](auto, const Wheel& wheel) {
+    if (wheel.calibration.port == port) found = &wheel;
+  });
+  if (found == nullptr) throw std::out_of_range("no motor on port " + std::to_string(port));
+  return *found;
 }
 
-std::size_t KinematicPlatform::wheel_of(MotorPort port) const {
-  for (std::size_t i = 0; i < wheels_.size(); ++i) {
-    if (wheels_[i].calibration.port == port) return i;
-  }
-  throw std::out_of_range("no motor on port " + std::to_string(port));
+KinematicPlatform::Wheel& KinematicPlatform::on_port(MotorPort port) {
+  return const_cast<Wheel&>(std::as_const(*this).on_port(port));
 }
 
 double KinematicPlatform::ticks_per_unit_s() const {
@@ -41,17 +50,17 @@ double KinematicPlatform::shaft_target_rad_s(const Wheel& wheel) const {
 
 void KinematicPlatform::advance(double dt_s) {
   const double blend = 1.0 - std::exp(-dt_s / wheel_time_constant_s);
-  WheelVector wheel_speeds(static_cast<Eigen::Index>(wheels_.size()));
-  for (std::size_t i = 0; i < wheels_.size(); ++i) {
-    Wheel& w = wheels_[i];
-    const double target = chassis_blocked ? 0.0 : shaft_target_rad_s(w) * wheel_gain[i];
+  for_each_wheel(wheels_, [&](auto wheel, Wheel& w) {
+    const double target = chassis_blocked ? 0.0 : shaft_target_rad_s(w) * at(wheel_gain, wheel);
     w.shaft_rad_s = w.command.mode == MotorMode::brake || chassis_blocked
                         ? 0.0
                         : w.shaft_rad_s + blend * (target - w.shaft_rad_s);
     if (!speed_mode_active_) w.position_ticks += w.shaft_rad_s * dt_s / w.calibration.ticks_to_rad;
-    wheel_speeds(static_cast<Eigen::Index>(i)) = wheel_rad_s(i);
-  }
-  const ChassisVelocity wheels_body = Kinematics(truth_.geometry).forward(wheel_speeds);
+  });
+  const ChassisVelocity wheels_body = Kinematics(truth_.geometry)
+                                          .forward(map_wheels(wheels_, [](auto, const Wheel& w) {
+                                            return robot_rad_s(w);
+                                          }));
   const ChassisVelocity body = body_held ? ChassisVelocity{} : wheels_body;
   // Body frame y to the right, yaw counter-clockwise: what an accelerometer on the body reads.
   forward_accel_integral_m_s_ += (body.vx_m_s - body_.vx_m_s) + body.wz_rad_s * body.vy_m_s * dt_s;
@@ -73,21 +82,20 @@ void KinematicPlatform::advance(double dt_s) {
   }
 }
 
-double KinematicPlatform::wheel_rad_s(std::size_t wheel) const {
-  const Wheel& w = wheels_.at(wheel);
-  return w.calibration.inverted ? -w.shaft_rad_s : w.shaft_rad_s;
+double KinematicPlatform::robot_rad_s(const Wheel& wheel) {
+  return wheel.calibration.inverted ? -wheel.shaft_rad_s : wheel.shaft_rad_s;
 }
 
 void KinematicPlatform::command_motor(MotorPort port, const MotorCommand& command) {
-  wheels_[wheel_of(port)].command = command;
+  on_port(port).command = command;
 }
 
 void KinematicPlatform::set_bemf_offset(MotorPort port, std::int32_t offset_counts) {
-  wheels_[wheel_of(port)].bemf_offset_counts = offset_counts;
+  on_port(port).bemf_offset_counts = offset_counts;
 }
 
 MotorReadback KinematicPlatform::motor_readback(MotorPort port) const {
-  const Wheel& w = wheels_[wheel_of(port)];
+  const Wheel& w = on_port(port);
   const double units = speed_mode_active_ ? 0.0
                                           : w.shaft_rad_s / w.calibration.ticks_to_rad /
                                                 ticks_per_unit_s();

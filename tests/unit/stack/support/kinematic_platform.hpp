@@ -7,11 +7,11 @@
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <vector>
 
 #include "hil/stack/platform.hpp"
 #include "hil/stack/robot_config.hpp"
 #include "hil/stack/runner.hpp"
+#include "hil/stack/wheels.hpp"
 
 namespace hil::stack::testing {
 
@@ -42,17 +42,20 @@ class KinematicPlatform : public Platform {
   }
 
   [[nodiscard]] const TruePose& pose() const { return pose_; }
-  [[nodiscard]] const MotorCommand& last_command(std::size_t wheel) const {
-    return wheels_.at(wheel).command;
+  // Wheels by the robot's wheel ids (wheels.hpp); each throws for the other drivetrain's.
+  template <class WheelId>
+  [[nodiscard]] const MotorCommand& last_command(WheelId wheel) const {
+    return at(wheels_, wheel).command;
   }
-  [[nodiscard]] std::int32_t bemf_offset(std::size_t wheel) const {
-    return wheels_.at(wheel).bemf_offset_counts;
+  template <class WheelId>
+  [[nodiscard]] std::int32_t bemf_offset(WheelId wheel) const {
+    return at(wheels_, wheel).bemf_offset_counts;
   }
-  [[nodiscard]] double wheel_rad_s(std::size_t wheel) const;  // robot sign
   [[nodiscard]] int speed_mode_requests() const { return speed_mode_requests_; }
   // A glitch of the firmware's position counter: it jumps by `ticks` and counts on from there.
-  void inject_position_jump(std::size_t wheel, double ticks) {
-    wheels_.at(wheel).position_ticks += ticks;
+  template <class WheelId>
+  void inject_position_jump(WheelId wheel, double ticks) {
+    at(wheels_, wheel).position_ticks += ticks;
   }
 
   // Knobs.
@@ -60,7 +63,7 @@ class KinematicPlatform : public Platform {
   double pwm_top_speed_rad_s = 5.5;           // wheel speed at 100 % PWM
   bool chassis_blocked = false;               // against a wall: nothing turns
   bool body_held = false;                     // against a wall: the wheels turn and slip
-  std::vector<double> wheel_gain;             // actual / commanded speed per wheel (1 = healthy)
+  Wheels<double> wheel_gain;                  // actual / commanded speed per wheel (1 = healthy)
   std::optional<double> speed_mode_ack_delay_s = 0.05;  // empty: the firmware never acknowledges
   bool link_up = true;
   std::array<bool, 16> digital{};
@@ -74,12 +77,14 @@ class KinematicPlatform : public Platform {
     double position_ticks = 0.0;
     std::int32_t bemf_offset_counts = 0;
   };
-  [[nodiscard]] std::size_t wheel_of(MotorPort port) const;
+  [[nodiscard]] Wheel& on_port(MotorPort port);
+  [[nodiscard]] const Wheel& on_port(MotorPort port) const;
+  [[nodiscard]] static double robot_rad_s(const Wheel& wheel);  // robot sign
   [[nodiscard]] double shaft_target_rad_s(const Wheel& wheel) const;
   [[nodiscard]] double ticks_per_unit_s() const;
 
   RobotConfig truth_;
-  std::vector<Wheel> wheels_;
+  Wheels<Wheel> wheels_;
   TruePose pose_;
   ChassisVelocity body_;
   double yaw_rate_rad_s_ = 0.0;

@@ -35,9 +35,10 @@ inline constexpr double kStillFraction = 0.2;
 // `inverted` flag): its motor is reversed but not declared. This holds whatever the stack did to
 // fight the fault, where the pattern against the expectation may point at the wrong wheel.
 // Nothing when no wheel or several do (several: ports are swapped, explain_wheels says which).
-// `wheels` in the plant's wheel order, which is the robot's; `commands` per port.
+// `wheels` in the plant's wheel order, named by `wheel_names`; the robot's motor of a wheel is
+// the one of the same name. `commands` per port.
 [[nodiscard]] std::optional<std::string> explain_polarity(
     std::span<const WheelDirection> wheels, std::span<const CommandSign> commands,
-    std::span<const stack::MotorCalibration> motors, std::span<const std::string> wheel_names);
+    const stack::Wheels<stack::MotorCalibration>& motors, std::span<const std::string> wheel_names);
 
 }  // namespace hil::bench::scenario

@@ -13,6 +13,8 @@
 #include "hil/bench/session/clock.hpp"
 #include "hil/bench/session/message_link.hpp"
 #include "hil/stack/platform.hpp"
+#include "hil/stack/runner.hpp"
+#include "hil/stack/wheels.hpp"
 
 namespace hil::bench::session {
 
@@ -88,6 +90,8 @@ class ProtocolPlatform final : public stack::Platform {
   // Why the platform does not drive: version refused or a transport failure; empty when fine.
   [[nodiscard]] const std::string& error() const { return error_; }
   [[nodiscard]] const TelemetryCache& telemetry() const { return telemetry_; }
+  // Whether the port of every one of the robot's motors has sent telemetry since the handshake.
+  [[nodiscard]] bool reported_by_every(const stack::Wheels<stack::MotorState>& motors) const;
   [[nodiscard]] const std::optional<Refusal>& last_refusal() const { return last_refusal_; }
   [[nodiscard]] const PlatformStatistics& statistics() const { return statistics_; }
   [[nodiscard]] const MessageLink& link() const { return link_; }
