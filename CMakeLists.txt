@@ -28,6 +28,7 @@ if(HIL_BUILD_HOST)
   add_subdirectory(config)
   add_subdirectory(stack)
   add_subdirectory(transport)
+  add_subdirectory(cli)
   add_subdirectory(emulator)
   add_subdirectory(bench)
   # The two executables a user runs sit where an installed tree has them (bin/), at the same

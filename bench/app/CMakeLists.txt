@@ -12,7 +12,7 @@ add_executable(hilbench
   src/perf_report.cpp)
 target_link_libraries(hilbench PRIVATE hil::bench_perf hil::bench_report hil::bench_conformance
   hil::bench_scenario hil::bench_session hil::bench_hilemu_client hil::bench_trace
-  hil::protocol_text hil::emulator hil::transport CLI11::CLI11 nlohmann_json::nlohmann_json)
+  hil::protocol_text hil::emulator hil::transport hil::cli CLI11::CLI11 nlohmann_json::nlohmann_json)
 hil_target_options(hilbench)
 # `hilbench record` writes the bench version and the commit the build was configured from into
 # each recording's recording.json (re-run CMake to refresh the commit; empty outside a checkout).

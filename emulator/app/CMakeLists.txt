@@ -13,6 +13,6 @@ add_executable(hilemu
   src/served_link.cpp
   src/wire_capture.cpp
 )
-target_link_libraries(hilemu PRIVATE hil::emulator hil::transport CLI11::CLI11
+target_link_libraries(hilemu PRIVATE hil::emulator hil::transport hil::cli CLI11::CLI11
   nlohmann_json::nlohmann_json)
 hil_target_options(hilemu)

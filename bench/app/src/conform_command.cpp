@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "hil/cli/shared_options.hpp"
 #include "link_option.hpp"
 #include "hil/bench/conformance/conformance.hpp"
 #include "hil/bench/hilemu_client/hilemu_process.hpp"
@@ -89,8 +90,7 @@ int conform_with_hilemu(const ConformArgs& args, const transport::LinkSpec& spec
   }
   hilemu_client::HilemuOptions options;
   options.executable = args.hilemu_path;
-  options.arguments = {"--link", transport::to_string(spec), "--robot", args.plant_file, "--seed",
-                       std::to_string(args.seed)};
+  options.arguments = hilemu_client::serve_arguments(spec, args.plant_file, args.seed);
   auto hilemu = hilemu_client::HilemuProcess::start(options);
   if (!hilemu) {
     std::fprintf(stderr, "hilbench conform: %s\n", hilemu.error().message.c_str());
@@ -144,19 +144,16 @@ void add_conform_command(CLI::App& app, int& exit_code) {
   add_link_option(*cmd, args->link,
                   "inproc, pty (the bench starts hilemu on a new pty), pty:PATH, "
                   "serial:DEVICE@BAUD or can:IFACE (default inproc)");
-  cmd->add_option("--plant", args->plant_file,
-                  "plant file of the emulator the bench runs (inproc, pty, --spawn)")
-      ->check(CLI::ExistingFile);
+  hil::cli::add_plant_option(*cmd, args->plant_file,
+                             "the emulator the bench runs (inproc, pty, --spawn)");
   cmd->add_flag("--spawn", args->spawn,
                 "with --link can:IFACE: start hilemu on that interface for the run and stop it "
                 "afterwards (--link pty always does)");
-  cmd->add_option("--hilemu", args->hilemu_path,
-                  "the hilemu executable to start (default: the one next to hilbench)")
-      ->check(CLI::ExistingFile);
+  hil::cli::add_hilemu_option(*cmd, args->hilemu_path);
   cmd->add_option("--inproc-medium", args->inproc_medium,
                   "what the in-process emulator speaks: serial or can (default serial)")
       ->check(CLI::IsMember({"serial", "can"}));
-  cmd->add_option("--seed", args->seed, "seed of the emulator the bench runs (default 1)");
+  hil::cli::add_seed_option(*cmd, args->seed);
   cmd->callback([args, &exit_code] { exit_code = run_conform(*args); });
 }
 

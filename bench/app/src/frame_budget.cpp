@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "hil/cli/whole_number.hpp"
 #include "hil/protocol/budget.hpp"
 #include "hil/protocol/descriptor.hpp"
 
@@ -75,10 +76,10 @@ void add_frame_budget_command(CLI::App& frame, int& exit_code) {
       "budget",
       "Link utilisation of the default message rates: serial 8N1 per direction and the shared CAN bus "
       "with worst-case bit stuffing, against the 50 % ceiling; always also shows 115200 baud.");
-  budget->add_option("--baud", options->baud, "serial baud rate")->check(CLI::Range(1200U, 100000000U))
-      ->capture_default_str();
+  budget->add_option("--baud", options->baud, "serial baud rate")
+      ->transform(hil::cli::whole_number(1200U, 100000000U))->capture_default_str();
   budget->add_option("--can-bitrate", options->can_bitrate, "CAN bitrate in bit/s")
-      ->check(CLI::Range(10000U, 1000000U))->capture_default_str();
+      ->transform(hil::cli::whole_number(10000U, 1000000U))->capture_default_str();
   budget->callback([options, &exit_code] { exit_code = run_budget(*options); });
 }
 

@@ -5,6 +5,8 @@
 
 #include "command.hpp"
 #include "frame_budget.hpp"
+#include "hil/cli/retired_flag.hpp"
+#include "hil/cli/whole_number.hpp"
 #include "hil/protocol/can.hpp"
 #include "hil/protocol/candump.hpp"
 #include "hil/protocol/golden.hpp"
@@ -141,13 +143,16 @@ void add_frame_command(CLI::App& app, int& exit_code) {
       "the serial frame as hex and the CAN frame as a candump -L line.\nMessages: " + message_list());
   encode->add_option("message", encode_options->message, "message name followed by every field=value")->required();
   encode->add_option("--sequence", encode_options->sequence, "serial frame sequence number")
-      ->check(CLI::Range(0U, 255U))->capture_default_str();
+      ->transform(hil::cli::whole_number(0U, 255U))->capture_default_str();
   encode->add_option("--node", encode_options->node, "CAN node id of the board")
-      ->check(CLI::Range(0U, unsigned{protocol::kMaxNodeId}))->capture_default_str();
+      ->transform(hil::cli::whole_number(0U, protocol::kMaxNodeId))->capture_default_str();
   encode->add_option("--counter", encode_options->counter, "CAN rolling counter")
-      ->check(CLI::Range(0U, 255U))->capture_default_str();
-  encode->add_option("--interface", encode_options->interface, "interface name in the candump line")
+      ->transform(hil::cli::whole_number(0U, 255U))->capture_default_str();
+  encode->add_option("--can-interface", encode_options->interface,
+                     "SocketCAN interface named in the candump line")
+      ->type_name("IFACE")
       ->capture_default_str();
+  hil::cli::retire_flag(*encode, {"--interface", "--can-interface", "the SocketCAN interface"});
   encode->footer("Example: hilbench frame encode MotorVelocity motor=2 target_bemf_counts=-800 --sequence 5");
   encode->callback([encode_options, &exit_code] { exit_code = run_encode(*encode_options); });
 

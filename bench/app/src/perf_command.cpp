@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "command.hpp"
+#include "hil/cli/retired_flag.hpp"
+#include "hil/cli/shared_options.hpp"
 #include "hil/bench/perf/codec_rate.hpp"
 #include "hil/bench/perf/lockstep_rate.hpp"
 #include "hil/bench/perf/realtime_figures.hpp"
@@ -288,13 +290,19 @@ void add_perf_command(CLI::App& app, int& exit_code) {
       "perf", "Measure the bench's performance figures (docs/perf.md) against the thresholds of issue 7");
   perf->add_flag("--json", options->json, "Print the figures as one JSON document");
   perf->add_flag("--quick", options->quick, "Measure briefly: checks that every part runs, figures are rough");
-  perf->add_option("--reference", options->reference_dir, "Reference missions (one core each)")->capture_default_str();
+  perf->add_option("--reference", options->reference_dir, "Reference missions (one core each)")
+      ->type_name("DIR")
+      ->capture_default_str();
   perf->add_option("--suite", options->suite_dir, "Scenarios for the throughput and growth figures")
+      ->type_name("DIR")
       ->capture_default_str();
-  perf->add_option("-j", options->jobs, "Threads for the parallel suite run")->capture_default_str();
-  perf->add_option("--hilemu", options->hilemu, "hilemu executable (default: found next to hilbench)");
-  perf->add_option("--can", options->can_interface, "SocketCAN interface for the CAN round trip")
+  hil::cli::add_jobs_option(*perf, options->jobs, "Threads for the parallel suite run");
+  hil::cli::add_hilemu_option(*perf, options->hilemu);
+  perf->add_option("--can-interface", options->can_interface,
+                   "SocketCAN interface for the CAN round trip")
+      ->type_name("IFACE")
       ->capture_default_str();
+  hil::cli::retire_flag(*perf, {"--can", "--can-interface", "the SocketCAN interface"});
   perf->callback([options, &exit_code] { exit_code = run_perf(*options); });
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "hil/cli/shared_options.hpp"
 #include "hil/bench/trace/candump_codec.hpp"
 #include "hil/bench/scenario/runner.hpp"
 #include "hil/bench/scenario/scenario_file.hpp"
@@ -132,8 +133,9 @@ void add_record_command(CLI::App& app, int& exit_code) {
       "--force)");
   record_app->add_option("scenario", options->scenario, "The scenario file to run")->required();
   record_app->add_option("--out", options->out, "Directory to write the recording into")
+      ->type_name("DIR")
       ->required();
-  record_app->add_option("--seed", options->seed, "Emulator seed, overriding the scenario's");
+  hil::cli::add_seed_option(*record_app, options->seed, "default: the scenario's own");
   record_app->add_flag("--force", options->force,
                        "Replace the recording files in a non-empty --out directory");
   record_app->add_flag("--allow-failing", options->allow_failing,
@@ -141,7 +143,8 @@ void add_record_command(CLI::App& app, int& exit_code) {
                        "the failure)");
   record_app->add_option("--pcap", options->pcap,
                          "Also write the run's wire traffic, both directions, to this pcapng "
-                         "file (not part of the recording; docs/wireshark.md)");
+                         "file (not part of the recording; docs/wireshark.md)")
+      ->type_name("FILE");
   record_app->callback([options, &exit_code] { exit_code = record(*options); });
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "hil/cli/shared_options.hpp"
 #include "hil/bench/trace/candump_codec.hpp"
 #include "hil/bench/scenario/scenario_file.hpp"
 #include "hil/bench/trace/fixture_recording.hpp"
@@ -173,15 +174,17 @@ void add_replay_command(CLI::App& app, int& exit_code) {
   replay_app
       ->add_option("recording", args->recording, "Recording directory written by hilbench record")
       ->required();
-  replay_app->add_option("--plant", args->plant_file,
-                         "Plant file replacing the scenario's (its wiring and map included)");
-  replay_app->add_option("--seed", args->seed, "Emulator seed, replacing the recording's");
+  hil::cli::add_plant_option(*replay_app, args->plant_file,
+                             "replaces the scenario's (its wiring and map included)");
+  hil::cli::add_seed_option(*replay_app, args->seed, "default: the recording's");
   replay_app->add_option("--band", args->bands,
                          "COLUMN=TOLERANCE on a truth_* or wheel_*_speed_rad_s column, in its "
-                         "unit (repeatable); default: the scenario's compare bands on those");
+                         "unit (repeatable); default: the scenario's compare bands on those")
+      ->type_name("COLUMN=TOLERANCE");
   replay_app->add_option("--trace", args->trace_dir,
                          "Write the replay's trace files into this directory, with wire.pcapng "
-                         "(docs/wireshark.md)");
+                         "(docs/wireshark.md)")
+      ->type_name("DIR");
   replay_app->callback([args, &exit_code] { exit_code = replay(*args); });
 }
 

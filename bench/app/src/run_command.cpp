@@ -8,7 +8,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -16,6 +18,8 @@
 #include <vector>
 
 #include "command.hpp"
+#include "hil/cli/shared_options.hpp"
+#include "hil/cli/whole_number.hpp"
 #include "link_option.hpp"
 #include "hil/bench/report/console.hpp"
 #include "hil/bench/report/html.hpp"
@@ -32,6 +36,9 @@ namespace hil::bench::app {
 namespace {
 
 namespace sc = hil::bench::scenario;
+
+// Seeds per scenario: a sweep of a thousand runs of each is already hours of a suite.
+constexpr unsigned kMaxSeeds = 1000;
 
 struct RunCommandOptions {
   std::vector<std::string> paths;
@@ -140,8 +147,12 @@ JobOutcome run_job(const RunCommandOptions& options, const Job& job, bool severa
 
 int run_all(const RunCommandOptions& options) {
   if (options.paths.empty()) return usage_error("give scenario files or directories to run");
-  if (options.seeds == 0) return usage_error("--seeds must be at least 1");
-  if (options.jobs == 0) return usage_error("-j must be at least 1");
+  constexpr std::uint64_t kLastSeed = std::numeric_limits<std::uint64_t>::max();
+  if (options.seed && *options.seed > kLastSeed - (options.seeds - 1)) {
+    return usage_error("--seed " + std::to_string(*options.seed) + " with --seeds " +
+                       std::to_string(options.seeds) + " would run seeds past " +
+                       std::to_string(kLastSeed) + "; give a lower --seed or fewer --seeds");
+  }
   if (options.link && options.jobs > 1) {
     if (auto problem = parallel_error(*options.link)) return usage_error(*problem);
   }
@@ -227,18 +238,26 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "on a fresh pty per run) | can:IFACE (spawns hilemu on IFACE) | pty:PATH | "
                   "serial:DEVICE@BAUD (a firmware already running: no ground truth, no plant "
                   "faults)");
-  run->add_option("--seed", options->seed, "Emulator seed, overriding the scenarios'");
-  run->add_option("--seeds", options->seeds, "Run each scenario with this many seeds, from --seed up");
-  run->add_option("--shard", options->shard, "Run only part K of N of the sorted list (K/N)");
-  run->add_option("-j", options->jobs, "Scenarios to run in parallel threads");
-  run->add_option("--junit", options->junit, "Write the results as JUnit XML to this file");
-  run->add_option("--report", options->report_dir, "Write one HTML page per run into this directory");
+  hil::cli::add_seed_option(*run, options->seed, "default: each scenario's own");
+  run->add_option("--seeds", options->seeds,
+                  "Run each scenario with this many seeds, from --seed up")
+      ->transform(hil::cli::whole_number(1, kMaxSeeds))
+      ->capture_default_str();
+  run->add_option("--shard", options->shard, "Run only part K of N of the sorted list (K/N)")
+      ->type_name("K/N");
+  hil::cli::add_jobs_option(*run, options->jobs, "Scenarios to run in parallel threads");
+  run->add_option("--junit", options->junit, "Write the results as JUnit XML to this file")
+      ->type_name("FILE");
+  run->add_option("--report", options->report_dir, "Write one HTML page per run into this directory")
+      ->type_name("DIR");
   run->add_option("--trace", options->trace_dir,
                   "Write each run's trace files into this directory, with wire.pcapng, the wire "
-                  "traffic for Wireshark (docs/wireshark.md)");
+                  "traffic for Wireshark (docs/wireshark.md)")
+      ->type_name("DIR");
   run->add_option("--pcap", options->pcap,
                   "Write the run's wire traffic, both directions, to this pcapng file (one run "
-                  "only; docs/wireshark.md)");
+                  "only; docs/wireshark.md)")
+      ->type_name("FILE");
   run->callback([options, &exit_code] { exit_code = run_all(*options); });
 }
 

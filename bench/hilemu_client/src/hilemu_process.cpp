@@ -133,6 +133,12 @@ transport::Result<std::filesystem::path> find_hilemu() {
                    candidate.string() + "); build the hilemu target or pass --hilemu PATH"};
 }
 
+std::vector<std::string> serve_arguments(const transport::LinkSpec& link,
+                                         const std::string& plant_file, std::uint64_t seed) {
+  return {"--link", transport::to_string(link), "--plant", plant_file, "--seed",
+          std::to_string(seed)};
+}
+
 struct HilemuProcess::State {
   pid_t pid = -1;
   std::string command_line;

@@ -50,11 +50,11 @@ Opened spawn(const SessionRequest& request, const transport::LinkSpec& served) {
 std::vector<std::string> hilemu_arguments(const SessionRequest& request,
                                           const transport::LinkSpec& served) {
   const InprocSessionConfig& emulator = request.emulator;
-  std::vector<std::string> arguments{"--link", transport::to_string(served), "--robot", request.plant_file,
-                                     "--seed", std::to_string(emulator.seed),
-                                     "--watchdog-timeout-ms",
-                                     std::to_string(emulator.firmware.watchdog_timeout_ms),
-                                     "--control", "stdio"};
+  std::vector<std::string> arguments =
+      hilemu_client::serve_arguments(served, request.plant_file, emulator.seed);
+  arguments.insert(arguments.end(),
+                   {"--watchdog-timeout-ms", std::to_string(emulator.firmware.watchdog_timeout_ms),
+                    "--control", "stdio"});
   if (!request.map_file.empty()) {
     arguments.insert(arguments.end(), {"--map", request.map_file});
   }

@@ -16,6 +16,9 @@
 #include <variant>
 
 #include "control_channel.hpp"
+#include "hil/cli/retired_flag.hpp"
+#include "hil/cli/shared_options.hpp"
+#include "hil/cli/whole_number.hpp"
 #include "hil/emulator/emulator.hpp"
 #include "hil/transport/link_spec.hpp"
 #include "link_pump.hpp"
@@ -69,7 +72,7 @@ void install_signal_handlers() {
 struct Options {
   std::string link = "pty";
   std::string pty_link;
-  std::string robot;
+  std::string plant_file;
   std::uint64_t seed = 0;
   std::uint32_t watchdog_timeout_ms = hil::emulator::firmware::kDefaultWatchdogTimeoutMs;
   bool speed_mode_at_boot = false;
@@ -154,7 +157,7 @@ hil::emulator::firmware::FirmwareConfig firmware_config(const Options& options) 
 
 // Serves the plant to the firmware image in QEMU over the plant channel, until a signal.
 int serve_pil(const Options& options) {
-  hil::emulator::PlantConfig plant = hil::emulator::load_plant_config(options.robot);
+  hil::emulator::PlantConfig plant = hil::emulator::load_plant_config(options.plant_file);
   app::apply_overrides(options.overrides, plant);
   install_signal_handlers();
   std::optional<app::ControlChannel> control;
@@ -167,7 +170,7 @@ int serve_pil(const Options& options) {
 
 // Opens the link (and the --pty-link symlink), builds the emulator and serves until a signal.
 int serve(const Options& options, const transport::LinkSpec& spec) {
-  hil::emulator::PlantConfig plant = hil::emulator::load_plant_config(options.robot);
+  hil::emulator::PlantConfig plant = hil::emulator::load_plant_config(options.plant_file);
   app::apply_overrides(options.overrides, plant);
   auto link = app::open_served_link(spec);
   if (!link) {
@@ -235,25 +238,30 @@ int main(int argc, char** argv) {
   cli.add_option("--link", options.link,
                  "pty | can:IFACE | serial:DEVICE@BAUD (pty prints the slave device path as "
                  "the first line of stdout)")
+      ->type_name("SPEC")
       ->capture_default_str();
   cli.add_option("--pty-link", options.pty_link,
-                 "with --link pty: also create this symlink to the slave device");
-  cli.add_option("--robot", options.robot, "plant file, e.g. fixtures/plants/mecanum.yaml")
+                 "with --link pty: also create this symlink to the slave device")
+      ->type_name("PATH");
+  hil::cli::add_plant_option(cli, options.plant_file,
+                             "what this process emulates (--map and --wire change it)")
       ->required();
-  cli.add_option("--seed", options.seed, "seed of the sensor noise and motor spread")
-      ->capture_default_str();
+  hil::cli::retire_flag(cli, {"--robot", "--plant", "the emulator's plant file"});
+  hil::cli::add_seed_option(cli, options.seed);
   cli.add_option("--watchdog-timeout-ms", options.watchdog_timeout_ms,
                  "link watchdog timeout until the host's Heartbeat sets one")
       ->capture_default_str()
-      ->check(CLI::Range(20U, hil::emulator::firmware::kMaxWatchdogTimeoutMs));
+      ->transform(hil::cli::whole_number(20U, hil::emulator::firmware::kMaxWatchdogTimeoutMs));
   cli.add_flag("--speed-mode-at-boot", options.speed_mode_at_boot,
                "start with Speed Mode (BEMF disabled) on, as a board configured so");
   cli.add_option("--map", options.overrides.map_file,
-                 "map file replacing the plant file's map, e.g. fixtures/maps/open_floor.yaml");
+                 "map file replacing the plant file's map, e.g. fixtures/maps/open_floor.yaml")
+      ->type_name("FILE");
   cli.add_option("--wire", options.overrides.wires,
-                 "PORT:WHEEL[:reversed], repeated: replaces the plant's wiring as a whole; wheels "
-                 "by index (differential 0 left, 1 right; mecanum 0 front-left, 1 front-right, "
-                 "2 back-left, 3 back-right)");
+                 "repeated: replaces the plant's wiring as a whole; wheels by index "
+                 "(differential 0 left, 1 right; mecanum 0 front-left, 1 front-right, "
+                 "2 back-left, 3 back-right)")
+      ->type_name("PORT:WHEEL[:reversed]");
   cli.add_option("--control", options.control,
                  "stdio: a control channel on stdin/stdout after the first line (JSON lines: "
                  "ground-truth records out, plant faults and firmware resets in; hilemu stops "
@@ -262,7 +270,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cli.add_option("--truth-period-ms", options.truth_period_ms,
                  "with --control stdio: simulated time between ground-truth records")
-      ->check(CLI::Range(1U, 1000U))
+      ->transform(hil::cli::whole_number(1U, 1000U))
       ->capture_default_str();
   cli.add_option("--pil-channel", options.pil_channel,
                  "serve the plant to the firmware image running in QEMU (stm32/pil) instead of "
@@ -273,14 +281,18 @@ int main(int argc, char** argv) {
   cli.add_option("--pcap", options.pcap,
                  "write the link's traffic, both directions, to this pcapng file (Wireshark, "
                  "tshark with share/hilbench/wireshark/hilbench.lua; docs/wireshark.md), time "
-                 "since hilemu began serving");
+                 "since hilemu began serving")
+      ->type_name("FILE");
   cli.footer("Exit status: 0 stopped by SIGINT/SIGTERM (or, with --control stdio, stdin closed), "
              "1 the link failed while serving or the --pcap file could not be written, "
              "2 bad arguments, plant file or device.");
   try {
     cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return cli.exit(help);
   } catch (const CLI::ParseError& error) {
-    return cli.exit(error) == 0 ? 0 : kExitUsage;
+    std::cerr << "hilemu: " << error.what() << "; see hilemu --help\n";
+    return kExitUsage;
   }
 
   if (!options.pil_channel.empty()) {

@@ -189,7 +189,7 @@ TEST_F(CanplayerIntoHilemu, HilemuAnswersTheHelloAndTurnsTheWheelsAsTheRecordedR
   // time (from their recorded gaps), then hilemu stopped so the bus goes quiet.
   hilemu_client::HilemuOptions options;
   options.executable = HILEMU_EXE;
-  options.arguments = {"--link", "can:vcan0", "--seed", "7", "--robot", plant_file()};
+  options.arguments = {"--link", "can:vcan0", "--seed", "7", "--plant", plant_file()};
   auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu.ok()) << hilemu.error().message;
   const std::filesystem::path captured = dir_ / "bus.candump.log";

@@ -44,7 +44,7 @@ std::optional<HilemuExit> wait_for_exit(HilemuProcess& process) {
 TEST(HilemuProcess, ServesAPtyAndStopsCleanlyOnSigterm) {
   HilemuOptions options;
   options.executable = kHilemu;
-  options.arguments = {"--link", "pty", "--robot", kPlant};
+  options.arguments = {"--link", "pty", "--plant", kPlant};
   auto process = HilemuProcess::start(options);
   ASSERT_TRUE(process.ok()) << process.error().message;
   EXPECT_THAT(process->device(), ::testing::StartsWith("/dev/pts/"));
@@ -64,13 +64,13 @@ TEST(HilemuProcess, ServesAPtyAndStopsCleanlyOnSigterm) {
 TEST(HilemuProcess, ABadPlantFileEndsStartWithHilemusOwnMessage) {
   HilemuOptions options;
   options.executable = kHilemu;
-  options.arguments = {"--link", "pty", "--robot", std::string(HIL_SOURCE_DIR) + "/no/such.yaml"};
+  options.arguments = {"--link", "pty", "--plant", std::string(HIL_SOURCE_DIR) + "/no/such.yaml"};
   auto process = HilemuProcess::start(options);
   ASSERT_FALSE(process.ok());
   EXPECT_EQ(process.error().code, transport::ErrorCode::kPeerClosed);
   EXPECT_THAT(process.error().message, HasSubstr("exit status 2"));
   EXPECT_THAT(process.error().message, HasSubstr("no/such.yaml"));
-  EXPECT_THAT(process.error().message, HasSubstr("--robot"));
+  EXPECT_THAT(process.error().message, HasSubstr("--plant"));
 }
 
 TEST(HilemuProcess, AMissingExecutableIsNamed) {

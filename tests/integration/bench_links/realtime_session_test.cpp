@@ -88,7 +88,7 @@ TEST(RealtimeSession, PlantFaultsReachTheSpawnedHilemu) {
 TEST(RealtimeSession, ALinkTheBenchDidNotSpawnHasNoTruthAndNoPlant) {
   hilemu_client::HilemuOptions options;
   options.executable = kHilemu;
-  options.arguments = {"--link", "pty", "--robot", request_for(transport::PtySpawnLink{}).plant_file};
+  options.arguments = {"--link", "pty", "--plant", request_for(transport::PtySpawnLink{}).plant_file};
   auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu) << hilemu.error().message;
   auto session = connected(request_for(transport::PtyPathLink{hilemu->device()}));
@@ -101,7 +101,7 @@ TEST(RealtimeSession, ALinkTheBenchDidNotSpawnHasNoTruthAndNoPlant) {
 TEST(RealtimeSession, ARefusedControlRecordBreaksTheChannelSayingWhy) {
   hilemu_client::HilemuOptions options;
   options.executable = kHilemu;
-  options.arguments = {"--link", "pty", "--robot", request_for(transport::PtySpawnLink{}).plant_file, "--control", "stdio"};
+  options.arguments = {"--link", "pty", "--plant", request_for(transport::PtySpawnLink{}).plant_file, "--control", "stdio"};
   options.control_channel = true;
   auto hilemu = hilemu_client::HilemuProcess::start(options);
   ASSERT_TRUE(hilemu) << hilemu.error().message;

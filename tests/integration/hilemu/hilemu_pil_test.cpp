@@ -31,7 +31,7 @@ class HilemuPilTest : public ::testing::Test {
     ASSERT_NE(::mkdtemp(pattern), nullptr);
     directory_ = pattern;
     hilemu_.emplace(std::vector<std::string>{
-        "--pil-channel", directory_, "--seed", "7", "--robot",
+        "--pil-channel", directory_, "--seed", "7", "--plant",
         std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml"});
     ASSERT_TRUE(hilemu_->started());
     const auto ready = hilemu_->first_line(milliseconds(5000));

@@ -30,7 +30,7 @@ class HilemuPtyTest : public ::testing::Test {
     symlink_ = std::filesystem::path(HIL_BINARY_DIR) /
                ("hilemu-test-" + std::to_string(::getpid()) + ".pty");
     process_.emplace(std::vector<std::string>{
-        "--link", "pty", "--pty-link", symlink_.string(), "--seed", "7", "--robot",
+        "--link", "pty", "--pty-link", symlink_.string(), "--seed", "7", "--plant",
         std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml"});
     ASSERT_TRUE(process_->started());
     // Start-up loads the plant file and builds the Box2D world: well under a second.
@@ -110,7 +110,7 @@ TEST(HilemuSerial, ServesASerialDeviceGivenAsDeviceAtBaud) {
   // Keep the slave open here too, so the master does not see a hang-up while hilemu starts.
   const int slave_keep = ::open(slave.c_str(), O_RDWR | O_NOCTTY);
   ASSERT_GE(slave_keep, 0);
-  HilemuProcess process({"--link", "serial:" + slave + "@115200", "--robot",
+  HilemuProcess process({"--link", "serial:" + slave + "@115200", "--plant",
                          std::string(HIL_SOURCE_DIR) + "/fixtures/plants/differential.yaml"});
   ASSERT_TRUE(process.started());
   const auto device = process.first_line(milliseconds(5000));
@@ -127,7 +127,7 @@ TEST(HilemuSerial, ServesASerialDeviceGivenAsDeviceAtBaud) {
 }
 
 TEST(HilemuErrors, UnopenableDeviceIsAClearErrorWithExitCode2) {
-  HilemuProcess process({"--link", "serial:/dev/hil-no-such-device@115200", "--robot",
+  HilemuProcess process({"--link", "serial:/dev/hil-no-such-device@115200", "--plant",
                          std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml"});
   ASSERT_TRUE(process.started());
   const auto status = process.wait_exit(milliseconds(5000));
@@ -139,7 +139,7 @@ TEST(HilemuErrors, UnopenableDeviceIsAClearErrorWithExitCode2) {
 }
 
 TEST(HilemuErrors, UnopenableCanInterfaceIsAClearErrorWithExitCode2) {
-  HilemuProcess process({"--link", "can:hilnosuch0", "--robot",
+  HilemuProcess process({"--link", "can:hilnosuch0", "--plant",
                          std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml"});
   ASSERT_TRUE(process.started());
   const auto status = process.wait_exit(milliseconds(5000));
@@ -156,7 +156,7 @@ TEST(HilemuErrors, UnopenableCanInterfaceIsAClearErrorWithExitCode2) {
 
 TEST(HilemuErrors, ClientSideLinksAreRefusedNamingTheServedOnes) {
   for (const char* link : {"inproc", "pty:/dev/pts/0"}) {
-    HilemuProcess process({"--link", link, "--robot",
+    HilemuProcess process({"--link", link, "--plant",
                            std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml"});
     ASSERT_TRUE(process.started());
     const auto status = process.wait_exit(milliseconds(5000));
@@ -211,7 +211,7 @@ TEST(HilemuPcap, CapturesBothDirectionsForTsharkAsTheBenchDecodesThem) {
   double hello_to_velocity_s = 0.0;
   double session_s = 0.0;
   {
-    HilemuProcess process({"--link", "pty", "--seed", "7", "--robot",
+    HilemuProcess process({"--link", "pty", "--seed", "7", "--plant",
                            std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml", "--pcap",
                            capture.string()});
     ASSERT_TRUE(process.started());
@@ -289,7 +289,7 @@ TEST(HilemuPcap, CapturesBothDirectionsForTsharkAsTheBenchDecodesThem) {
 }
 
 TEST(HilemuErrors, AnUnwritablePcapFileIsAClearErrorWithExitCode2) {
-  HilemuProcess process({"--link", "pty", "--robot", std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml",
+  HilemuProcess process({"--link", "pty", "--plant", std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml",
                          "--pcap", "/nonexistent-dir/wire.pcapng"});
   ASSERT_TRUE(process.started());
   const auto status = process.wait_exit(milliseconds(5000));

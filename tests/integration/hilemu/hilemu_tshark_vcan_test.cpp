@@ -77,7 +77,7 @@ TEST(HilemuTsharkVcan, ALiveCaptureOfBothDirectionsDecodesAsTheBenchDecodes) {
   const bool capturing = std::filesystem::exists(capture);
   std::optional<HilemuProcess> hilemu;
   if (capturing) {
-    hilemu.emplace(std::vector<std::string>{"--link", std::string("can:") + kInterface, "--robot",
+    hilemu.emplace(std::vector<std::string>{"--link", std::string("can:") + kInterface, "--plant",
                                             std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml"});
     EXPECT_TRUE(hilemu->started() && hilemu->first_line(milliseconds(10000)).has_value()) << hilemu->stderr_text();
     drive(**endpoint, captured);

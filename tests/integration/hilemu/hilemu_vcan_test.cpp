@@ -83,7 +83,7 @@ class HilemuVcanTest : public ::testing::Test {
     }
     client_.emplace(std::move(endpoint).value());
     process_.emplace(std::vector<std::string>{
-        "--link", std::string("can:") + kInterface, "--seed", "7", "--robot",
+        "--link", std::string("can:") + kInterface, "--seed", "7", "--plant",
         std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml"});
     ASSERT_TRUE(process_->started());
     // Start-up loads the plant file and builds the Box2D world: under a second natively,

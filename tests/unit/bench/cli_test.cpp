@@ -1,4 +1,5 @@
-// `hilbench frame ...` as a user runs it: exit codes, output and error messages.
+// `hilbench frame ...` as a user runs it, and the checks every subcommand's numbers go through:
+// exit codes, output and error messages.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -112,6 +113,33 @@ TEST(HilbenchCli, BudgetShowsTheDefaultRatesFitHalfOfOneMegabit) {
   const std::size_t fast = run.output.find("serial 1000000 baud");
   const std::string fast_line = run.output.substr(fast, run.output.find('\n', fast) - fast);
   EXPECT_EQ(fast_line.find("OVER"), std::string::npos) << fast_line;
+}
+
+// A negative seed once ran as 2^64 - 3; now nothing runs and the range is named.
+TEST(HilbenchCli, ANegativeSeedIsRefusedWithItsRangeBeforeAnythingRuns) {
+  const CliRun run = hilbench(std::string("run ") + HIL_SOURCE_DIR +
+                              "/fixtures/scenarios --seed -3");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(contains(run.output, "--seed: '-3' is out of range: give a whole number in "
+                                   "0..18446744073709551615"))
+      << run.output;
+  EXPECT_FALSE(contains(run.output, "passed")) << "a scenario ran:\n" << run.output;
+}
+
+TEST(HilbenchCli, SeedsThatWouldRunPastTheLastSeedAreRefused) {
+  const CliRun run = hilbench(std::string("run ") + HIL_SOURCE_DIR +
+                              "/fixtures/scenarios --seed 18446744073709551615 --seeds 2");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(contains(run.output, "would run seeds past 18446744073709551615")) << run.output;
+}
+
+TEST(HilbenchCli, ARetiredFlagNamesItsNewName) {
+  const CliRun run = hilbench("frame encode MotorPwm motor=1 duty_counts=3 --interface vcan1");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(contains(run.output, "--interface is now --can-interface")) << run.output;
+  const CliRun renamed = hilbench("frame encode MotorPwm motor=1 duty_counts=3 --can-interface vcan1");
+  ASSERT_EQ(renamed.exit_code, 0) << renamed.output;
+  EXPECT_TRUE(contains(renamed.output, "candump: (0.000000) vcan1 091#")) << renamed.output;
 }
 
 }  // namespace

@@ -17,3 +17,10 @@ if(HIL_BUILD_BENCHMARKS)
                    ${PROJECT_BINARY_DIR})
   set_tests_properties(repo.readme_commands_run PROPERTIES LABELS integration TIMEOUT 300)
 endif()
+
+# hilbench's and hilemu's --help against docs/command-line.md: every flag in its row, every range
+# shown enforced, every retired flag refused with its new name. Runs the built executables.
+add_test(NAME repo.command_line_vocabulary
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/command_line_vocabulary.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(repo.command_line_vocabulary PROPERTIES LABELS unit TIMEOUT 120)

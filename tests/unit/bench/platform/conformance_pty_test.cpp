@@ -21,7 +21,7 @@ TEST(ConformanceRealTime, HilemuOverAPtyPassesEveryCheck) {
   const std::filesystem::path symlink = std::filesystem::path(HIL_BINARY_DIR) /
                                         ("conformance-" + std::to_string(::getpid()) + ".pty");
   hil::test::HilemuProcess process({"--link", "pty", "--pty-link", symlink.string(), "--seed", "7",
-                                    "--robot",
+                                    "--plant",
                                     std::string(HIL_SOURCE_DIR) + "/fixtures/plants/mecanum.yaml"});
   ASSERT_TRUE(process.started());
   const auto device = process.first_line(milliseconds(5000));

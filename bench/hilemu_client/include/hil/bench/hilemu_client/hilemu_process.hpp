@@ -10,6 +10,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hil/transport/link_spec.hpp"
 #include "hil/transport/result.hpp"
 
 namespace hil::bench::hilemu_client {
@@ -25,10 +27,17 @@ namespace hil::bench::hilemu_client {
 // installed tree and of the build tree alike). The error names the place tried and --hilemu PATH.
 [[nodiscard]] transport::Result<std::filesystem::path> find_hilemu();
 
+// The start of every hilemu command line the bench writes: serve `link` with the robot of
+// `plant_file` under `seed` (`--link`, `--plant`, `--seed`; docs/command-line.md). Callers
+// append what else they need.
+[[nodiscard]] std::vector<std::string> serve_arguments(const transport::LinkSpec& link,
+                                                       const std::string& plant_file,
+                                                       std::uint64_t seed);
+
 struct HilemuOptions {
   // Empty: find_hilemu().
   std::filesystem::path executable;
-  // hilemu's own command line, e.g. {"--link", "pty", "--robot", "plant.yaml"}.
+  // hilemu's own command line, e.g. serve_arguments(...).
   std::vector<std::string> arguments;
   // Loading the plant and building the Box2D world takes well under a second natively, a few
   // inside User-Mode Linux on a loaded machine.

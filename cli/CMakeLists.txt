@@ -1,0 +1,14 @@
+# The command-line vocabulary hilbench and hilemu share (docs/command-line.md): the whole-number
+# check every count, duration, rate and seed goes through, the refusal of retired flags, and the
+# options both executables take (seed, plant file, hilemu executable, parallel jobs) with one help
+# text each.
+find_package(CLI11 REQUIRED)
+add_library(hil_cli
+  src/retired_flag.cpp
+  src/shared_options.cpp
+  src/whole_number.cpp
+)
+add_library(hil::cli ALIAS hil_cli)
+target_include_directories(hil_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(hil_cli PUBLIC CLI11::CLI11)
+hil_target_options(hil_cli)
