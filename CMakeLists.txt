@@ -14,6 +14,7 @@ option(HIL_BUILD_BENCHMARKS "Build the Google Benchmark targets (not part of the
 set(HIL_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
 include(cmake/HilTargetOptions.cmake)
+include(cmake/HilCompilerCache.cmake)
 
 # Sanitizers instrument every target alike: a half-instrumented binary reports false positives.
 if(HIL_SANITIZE)

@@ -7,7 +7,7 @@ HIL_BUILD_DIR="$HIL_ROOT/build/release"
 
 # Everything the build, the tests and the CI stages need, by Debian package name.
 HIL_PACKAGES=(
-  build-essential cmake ninja-build git pkg-config
+  build-essential cmake ninja-build git pkg-config ccache
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libbox2d-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm openocd
@@ -40,7 +40,8 @@ hil_install_packages() {
   apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
-# Configures once, then builds incrementally with both cores.
+# Configures once, then builds incrementally with both cores. Every compile goes through ccache
+# (cmake/HilCompilerCache.cmake), in ccache's own cache directory unless CCACHE_DIR names another.
 hil_build() {
   if [[ ! -f "$HIL_BUILD_DIR/build.ninja" ]]; then
     hil_log "configure: Release into $HIL_BUILD_DIR"

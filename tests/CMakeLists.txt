@@ -1,21 +1,33 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# HIL_SOURCE_DIR, HIL_BINARY_DIR and the paths of the executables the tests start, for every
+# test, compiled into one object: no other test object names the clone, so ccache shares them
+# with a clone in another folder (tests/support/build_paths.hpp).
+add_library(hil_test_build_paths STATIC support/build_paths.cpp)
+target_compile_definitions(hil_test_build_paths PRIVATE
+  HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HIL_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  HIL_TEST_HILBENCH_EXE="$<TARGET_FILE:hilbench>" HIL_TEST_HILEMU_EXE="$<TARGET_FILE:hilemu>")
+target_compile_options(hil_test_build_paths INTERFACE
+  -include ${CMAKE_CURRENT_SOURCE_DIR}/support/build_paths.hpp)
+target_compile_definitions(hil_test_build_paths INTERFACE
+  "HIL_SOURCE_DIR=::hil::test::source_dir()" "HIL_BINARY_DIR=::hil::test::binary_dir()")
+hil_target_options(hil_test_build_paths)
+
 # hil_add_gtest(<name> LABELS <label>... SOURCES <file>... LIBS <target>... [RUNS <executable>...])
 # One executable per test area; every TEST becomes its own CTest test carrying the labels, so
 # `ctest -L unit` or `ctest -L conformance` picks a layer and `ctest -j` spreads the cases.
 # RUNS: the executables the tests start (hilbench, hilemu), built first and passed as
-# HILBENCH_EXE, HILEMU_EXE.
+# HILBENCH_EXE, HILEMU_EXE (calls of hil::test::hilbench_exe() and hilemu_exe()).
 function(hil_add_gtest name)
   cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS;RUNS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} hil_test_build_paths GTest::gmock
+    GTest::gtest_main)
   hil_target_options(${name})
-  target_compile_definitions(${name} PRIVATE
-    HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HIL_BINARY_DIR="${PROJECT_BINARY_DIR}")
   foreach(executable IN LISTS ARG_RUNS)
     string(TOUPPER ${executable} upper)
-    target_compile_definitions(${name} PRIVATE ${upper}_EXE="$<TARGET_FILE:${executable}>")
+    target_compile_definitions(${name} PRIVATE "${upper}_EXE=::hil::test::${executable}_exe()")
     add_dependencies(${name} ${executable})
   endforeach()
   # gtest_discover_tests flattens a list given as LABELS, so the labels are set by a script that

@@ -1,8 +1,8 @@
 # Unit tests of the control stack; the closed-loop ones run against a kinematic platform double.
 add_library(hil_stack_test_support STATIC support/kinematic_platform.cpp)
 target_include_directories(hil_stack_test_support PUBLIC support)
-target_link_libraries(hil_stack_test_support PUBLIC hil::stack hil::stack_config)
-target_compile_definitions(hil_stack_test_support PRIVATE HIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../..")
+target_link_libraries(hil_stack_test_support PUBLIC hil::stack hil::stack_config
+  PRIVATE hil_test_build_paths)
 hil_target_options(hil_stack_test_support)
 
 hil_add_gtest(hil_stack_tests

@@ -2,6 +2,8 @@
 // the same steps again, so simulated time grows with the step count and the run still passes.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "hil/bench/perf/lockstep_rate.hpp"
 #include "hil/bench/scenario/scenario_file.hpp"
 
@@ -11,7 +13,8 @@ using namespace hil::bench;
 
 TEST(MissionScaling, TwiceTheStepsIsTwiceTheSimulatedTime) {
   const scenario::Scenario reference =
-      scenario::load_scenario_file(HIL_SOURCE_DIR "/fixtures/perf/differential_10s.yaml", "differential_10s")
+      scenario::load_scenario_file(
+          std::string(HIL_SOURCE_DIR) + "/fixtures/perf/differential_10s.yaml", "differential_10s")
           .scenario;
   const scenario::Scenario shorter = perf::with_mission_steps(reference, 2);
   const scenario::Scenario longer = perf::with_mission_steps(reference, 8);
