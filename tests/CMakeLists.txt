@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# What the sanitizer stage (ci/asan) builds: every test executable with a `unit` or `conformance`
+# test and what those need, nothing else. hil_add_gtest adds to it by label, so a new unit test
+# joins the stage without a list to update here.
+add_custom_target(hil_asan_tests)
+
 # HIL_SOURCE_DIR, HIL_BINARY_DIR and the paths of the executables the tests start, for every
 # test, compiled into one object: no other test object names the clone, so ccache shares them
 # with a clone in another folder (tests/support/build_paths.hpp).
@@ -33,14 +38,20 @@ function(hil_add_gtest name)
   # gtest_discover_tests flattens a list given as LABELS, so the labels are set by a script that
   # CTest runs after discovery, on the discovered test list (TEST_INCLUDE_FILES keeps the order).
   gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
+  if("unit" IN_LIST ARG_LABELS OR "conformance" IN_LIST ARG_LABELS)
+    add_dependencies(hil_asan_tests ${name})
+  endif()
   # Every vcan test shares the one bus vcan0: a hilemu floods it with telemetry as board node 1
   # and the transport tests read every frame, so two at once would see each other's traffic.
   set(serial "")
   if("vcan" IN_LIST ARG_LABELS)
     set(serial " RUN_SERIAL TRUE")
   endif()
+  # An executable that was not built (a tree that built only some targets) stands in CTest as the
+  # one test ${name}_NOT_BUILT, which is "Not Run" and fails; it carries the labels too, so
+  # `ctest -L unit` fails on it instead of leaving the executable's tests out without a word.
   set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
-  file(WRITE ${label_script} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\"${serial})\nendif()\n")
+  file(WRITE ${label_script} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\"${serial})\nelse()\n  set_tests_properties(${name}_NOT_BUILT PROPERTIES LABELS \"${ARG_LABELS}\"${serial})\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()
 
