@@ -19,6 +19,15 @@ target_compile_definitions(hil_test_build_paths INTERFACE
   "HIL_SOURCE_DIR=::hil::test::source_dir()" "HIL_BINARY_DIR=::hil::test::binary_dir()")
 hil_target_options(hil_test_build_paths)
 
+# A test executable of several sources compiles them in batches of eight, one compiler run each
+# (CMake's unity build): gtest, gmock and the bench headers are parsed once per batch instead of
+# once per file. The tests are the bulk of every tree's compile time; hil_bench_report_tests
+# compiled in a third less time at -O3, 40% less in the ASan tree. The sources of one batch share
+# their anonymous namespaces, so a name defined in two of them fails to compile: rename one, or
+# turn UNITY_BUILD off for that executable with the reason beside it. OFF checks that every file
+# compiles alone.
+option(HIL_UNITY_TESTS "Compile the sources of each test executable in unity batches" ON)
+
 # hil_add_gtest(<name> LABELS <label>... SOURCES <file>... LIBS <target>... [RUNS <executable>...])
 # One executable per test area; every TEST becomes its own CTest test carrying the labels, so
 # `ctest -L unit` or `ctest -L conformance` picks a layer and `ctest -j` spreads the cases.
@@ -35,6 +44,10 @@ function(hil_add_gtest name)
     target_compile_definitions(${name} PRIVATE "${upper}_EXE=::hil::test::${executable}_exe()")
     add_dependencies(${name} ${executable})
   endforeach()
+  list(LENGTH ARG_SOURCES source_count)
+  if(HIL_UNITY_TESTS AND source_count GREATER 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
+  endif()
   # gtest_discover_tests flattens a list given as LABELS, so the labels are set by a script that
   # CTest runs after discovery, on the discovered test list (TEST_INCLUDE_FILES keeps the order).
   gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)

@@ -19,6 +19,8 @@ hil_add_gtest(hil_stack_tests
     speed_mode_test.cpp
     robot_file_test.cpp
   LIBS hil_stack_test_support)
+# One file each: the tolerances kExact (each file its own, with its reason) and kPi share names.
+set_target_properties(hil_stack_tests PROPERTIES UNITY_BUILD OFF)
 
 # Wheel ids are types: indexing one drivetrain's wheels with the other's ids, or by position, must
 # not compile. Each case is compiled on its own; the control (the same file, correct use) must.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "hil/bench/scenario/wheel_pattern.hpp"
+#include "wheel_names.hpp"
 
 namespace hil::bench::scenario {
 namespace {
@@ -13,7 +14,7 @@ using C = CommandSign;
 using W = WheelDirection;
 
 const std::vector<std::string> kDifferential = {"left", "right"};
-const std::vector<std::string> kMecanum = {"front_left", "front_right", "back_left", "back_right"};
+using test::kMecanum;
 
 struct Wired {
   std::uint8_t port;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hil/bench/scenario/wheel_pattern.hpp"
+#include "wheel_names.hpp"
 
 namespace hil::bench::scenario {
 namespace {
@@ -11,7 +12,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using W = WheelDirection;
 
-const std::vector<std::string> kMecanum = {"front_left", "front_right", "back_left", "back_right"};
+using test::kMecanum;
 const std::vector<std::optional<W>> kStrafeRight = {W::forward, W::backward, W::backward, W::forward};
 
 TEST(WheelPattern, ClassifiesBySignWithSmallWheelsStill) {
