@@ -40,13 +40,16 @@ hil_install_packages() {
   apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
-# Configures once, then builds incrementally with both cores. Every compile goes through ccache
-# (cmake/HilCompilerCache.cmake), in ccache's own cache directory unless CCACHE_DIR names another.
+# Configures once, then builds incrementally with both cores: the targets named, or all of them.
+# Every compile goes through ccache (cmake/HilCompilerCache.cmake), in ccache's own cache directory
+# unless CCACHE_DIR names another.
 hil_build() {
   if [[ ! -f "$HIL_BUILD_DIR/build.ninja" ]]; then
     hil_log "configure: Release into $HIL_BUILD_DIR"
     (cd "$HIL_ROOT" && cmake --preset release)
   fi
-  hil_log "build: cmake --build (2 jobs)"
-  cmake --build "$HIL_BUILD_DIR" -j2
+  local targets=()
+  (($# > 0)) && targets=(--target "$@")
+  hil_log "build: cmake --build ${targets[*]:-(every target)} (2 jobs)"
+  cmake --build "$HIL_BUILD_DIR" -j2 "${targets[@]}"
 }
