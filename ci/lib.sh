@@ -53,3 +53,88 @@ hil_build() {
   hil_log "build: cmake --build ${targets[*]:-(every target)} (2 jobs)"
   cmake --build "$HIL_BUILD_DIR" -j2 "${targets[@]}"
 }
+
+# Stage timing. `hil_stage NAME COMMAND [ARG...]` runs one step and records its wall time; the
+# script that recorded the first stage prints the table of all of them when it exits, also when
+# a stage fails (the failing one is marked), so a slow or broken stage stands out in a CI log.
+# An entry point run from another (ci/asan from ci/test) adds its steps to the caller's table,
+# indented under the caller's stage.
+hil_stage() {
+  local name=$1
+  shift
+  if [[ -z ${HIL_STAGE_FILE:-} ]]; then
+    export HIL_STAGE_FILE
+    HIL_STAGE_FILE=$(mktemp "${TMPDIR:-/tmp}/hil-stages.XXXXXX")
+    HIL_STAGE_OWNER=1
+    HIL_STAGE_BEGAN=${EPOCHREALTIME/./}
+    HIL_CCACHE_BEFORE=$(hil_ccache_counts)
+  fi
+  if [[ -z ${HIL_STAGE_TRAP:-} ]]; then
+    HIL_STAGE_TRAP=1
+    trap hil_stage_exit EXIT
+    trap 'exit 130' INT
+    trap 'exit 143' TERM
+  fi
+  export HIL_STAGE_DEPTH=$((${HIL_STAGE_DEPTH:--1} + 1))
+  HIL_STAGE_NAME=$name
+  HIL_STAGE_START=${EPOCHREALTIME/./}
+  hil_log "stage: $name"
+  # A failing command exits the script (set -e) and the exit trap marks the stage, unless the
+  # caller keeps going (`hil_stage ... || status=$?`): then it is marked here and returned.
+  "$@"
+  local status=$?
+  if ((status == 0)); then
+    hil_stage_record ok
+  else
+    hil_stage_record "FAILED (exit $status)"
+  fi
+  HIL_STAGE_DEPTH=$((HIL_STAGE_DEPTH - 1))
+  return "$status"
+}
+
+# One row: start (microseconds, the sort key), depth, wall seconds, result, 1-minute load, name.
+hil_stage_record() {
+  local elapsed_us=$((${EPOCHREALTIME/./} - HIL_STAGE_START))
+  local load
+  read -r load _ </proc/loadavg
+  printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$HIL_STAGE_START" "$HIL_STAGE_DEPTH" \
+    "$((elapsed_us / 1000000))" "$1" "$load" "$HIL_STAGE_NAME" >>"$HIL_STAGE_FILE"
+  HIL_STAGE_NAME=""
+}
+
+hil_stage_exit() {
+  local status=$?
+  [[ -n ${HIL_STAGE_NAME:-} ]] && hil_stage_record "FAILED (exit $status)"
+  [[ -n ${HIL_STAGE_OWNER:-} ]] || return 0
+  local total=$(((${EPOCHREALTIME/./} - HIL_STAGE_BEGAN) / 1000000)) result=ok load
+  ((status == 0)) || result="FAILED (exit $status)"
+  read -r load _ </proc/loadavg
+  echo
+  hil_log "stage wall times (load: the 1-minute load average as the stage ended, on $(nproc) cores)"
+  sort -n -k1,1 "$HIL_STAGE_FILE" | awk -F '\t' -v total="$total" -v load="$load" -v result="$result" '
+    function clock(s) { return sprintf("%d:%02d", s / 60, s % 60) }
+    function row(name, s, l, r) { printf "  %-56s %7s %6s  %s\n", name, s, l, r }
+    BEGIN { row("stage", "wall", "load", "result") }
+    { row(substr("        ", 1, 2 * $2) $6, clock($3), $5, $4) }
+    END { row("total", clock(total), load, result) }'
+  if command -v ccache >/dev/null; then
+    local hits_before misses_before hits_after misses_after
+    read -r hits_before misses_before <<<"$HIL_CCACHE_BEFORE"
+    read -r hits_after misses_after <<<"$(hil_ccache_counts)"
+    echo "  ccache $(ccache --get-config cache_dir): $((hits_after - hits_before)) hits," \
+      "$((misses_after - misses_before)) misses during this run"
+  fi
+  rm -f "$HIL_STAGE_FILE"
+}
+
+# "hits misses" of the ccache in use; "0 0" before ccache is installed (an empty cache, then).
+hil_ccache_counts() {
+  if ! command -v ccache >/dev/null; then
+    echo 0 0
+    return
+  fi
+  ccache --print-stats | awk -F '\t' '
+    $1 == "direct_cache_hit" || $1 == "preprocessed_cache_hit" { hits += $2 }
+    $1 == "cache_miss" { misses = $2 }
+    END { print hits + 0, misses + 0 }'
+}
