@@ -15,6 +15,7 @@
 #include "hil/transport/can_endpoint.hpp"
 #include "hilemu_process.hpp"
 #include "tshark.hpp"
+#include "vcan_interface.hpp"
 
 namespace hil::test {
 namespace {
@@ -22,7 +23,6 @@ namespace {
 namespace text = protocol::text;
 using std::chrono::milliseconds;
 
-constexpr const char* kInterface = "vcan0";
 // About a quarter second of traffic (hilemu sends some 1200 frames/s, the host 410): both
 // directions, and few enough that tshark decodes them quickly inside User-Mode Linux.
 constexpr int kPackets = 400;

@@ -15,6 +15,7 @@
 #include "hil/transport/can_endpoint.hpp"
 #include "hilemu_process.hpp"
 #include "link_session.hpp"
+#include "vcan_interface.hpp"
 
 namespace hil::test {
 namespace {
@@ -22,7 +23,6 @@ namespace {
 namespace proto = hil::protocol;
 using std::chrono::milliseconds;
 
-constexpr const char* kInterface = "vcan0";
 constexpr milliseconds kReadBatch{10};
 
 class CanClient {
