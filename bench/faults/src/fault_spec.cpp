@@ -45,10 +45,10 @@ Params params_of(const DropBytes& f) { return {{"probability", f.probability, ""
 Params params_of(const DropFrames& f) { return {{"probability", f.probability, ""}}; }
 Params params_of(const Duplicates& f) { return {{"probability", f.probability, ""}}; }
 Params params_of(const Reorder& f) {
-  return {{"probability", f.probability, ""}, {"hold_us", num(f.hold_us), "us"}};
+  return {{"probability", f.probability, ""}, {"hold", num(f.hold_us), "us"}};
 }
 Params params_of(const Delay& f) {
-  return {{"delay_us", num(f.delay_us), "us"}, {"jitter_us", num(f.jitter_us), "us"}};
+  return {{"delay", num(f.delay_us), "us"}, {"jitter", num(f.jitter_us), "us"}};
 }
 Params params_of(const Disconnect&) { return {}; }
 Params params_of(const Garbage& f) {
@@ -65,12 +65,12 @@ Params params_of(const BemfGlitches& f) {
 }
 Params params_of(const NoiseScale& f) { return {{"factor", f.factor, ""}}; }
 Params params_of(const ImuBias& f) {
-  return {{"yaw_rate_bias_rad_s", f.yaw_rate_bias_rad_s, "rad/s"}};
+  return {{"yaw_rate_bias", f.yaw_rate_bias_rad_s, "rad/s"}};
 }
 Params params_of(const ImuSignError&) { return {}; }
 Params params_of(const BatterySag& f) {
-  return {{"voltage_drop_v", f.voltage_drop_v, "V"},
-          {"extra_resistance_ohm", f.extra_resistance_ohm, "ohm"}};
+  return {{"voltage_drop", f.voltage_drop_v, "V"},
+          {"extra_resistance", f.extra_resistance_ohm, "ohm"}};
 }
 Params params_of(const LowFrictionPatch&) { return {}; }
 Params params_of(const FirmwareReset&) { return {}; }
@@ -109,8 +109,8 @@ Problem problem_of(const Reorder& f) {
     return p;
   }
   if (f.probability > 0.0 && f.hold_us == 0) {
-    return std::string("reorder: hold_us = 0 cannot let later units overtake; give the time a "
-                       "held unit waits, e.g. 5000");
+    return std::string("reorder: hold = 0 us cannot let later units overtake; give the time a "
+                       "held unit waits, e.g. 5 ms");
   }
   return std::nullopt;
 }
@@ -162,16 +162,16 @@ Problem problem_of(const ImuBias& f) {
   if (std::isfinite(f.yaw_rate_bias_rad_s)) {
     return std::nullopt;
   }
-  return std::string("imu_bias: yaw_rate_bias_rad_s must be a finite number of rad/s");
+  return std::string("imu_bias: yaw_rate_bias must be a finite number of rad/s");
 }
 Problem problem_of(const ImuSignError&) { return std::nullopt; }
 Problem problem_of(const BatterySag& f) {
   if (!std::isfinite(f.voltage_drop_v) || f.voltage_drop_v < 0.0) {
-    return "battery_sag: voltage_drop_v = " + std::to_string(f.voltage_drop_v) +
+    return "battery_sag: voltage_drop = " + std::to_string(f.voltage_drop_v) +
            " must be >= 0 V (a sag lowers the voltage)";
   }
   if (!std::isfinite(f.extra_resistance_ohm) || f.extra_resistance_ohm < 0.0) {
-    return "battery_sag: extra_resistance_ohm = " + std::to_string(f.extra_resistance_ohm) +
+    return "battery_sag: extra_resistance = " + std::to_string(f.extra_resistance_ohm) +
            " must be >= 0 ohm";
   }
   return std::nullopt;

@@ -19,7 +19,7 @@ std::uint8_t port_of(Fields& entry, const char* key, std::uint8_t fallback) {
 
 std::uint64_t micros(Fields& entry, const char* key, std::uint64_t fallback) {
   return static_cast<std::uint64_t>(
-      entry.integer(key, 0, 3'600'000'000, static_cast<std::int64_t>(fallback)));
+      entry.whole_quantity(key, "us", 0, 3'600'000'000, static_cast<std::int64_t>(fallback)));
 }
 
 f::LinkFaultKind parse_link_kind(const std::string& kind, Fields& e) {
@@ -29,11 +29,11 @@ f::LinkFaultKind parse_link_kind(const std::string& kind, Fields& e) {
   if (kind == "duplicates") return f::Duplicates{e.number("probability", Range::non_negative, f::Duplicates{}.probability)};
   if (kind == "reorder") {
     const f::Reorder d;
-    return f::Reorder{e.number("probability", Range::non_negative, d.probability), micros(e, "hold_us", d.hold_us)};
+    return f::Reorder{e.number("probability", Range::non_negative, d.probability), micros(e, "hold", d.hold_us)};
   }
   if (kind == "delay") {
     const f::Delay d;
-    return f::Delay{micros(e, "delay_us", d.delay_us), micros(e, "jitter_us", d.jitter_us)};
+    return f::Delay{micros(e, "delay", d.delay_us), micros(e, "jitter", d.jitter_us)};
   }
   if (kind == "garbage") {
     const f::Garbage d;
@@ -59,13 +59,13 @@ std::optional<f::PlantFault> parse_plant(const std::string& kind, Fields& e) {
   }
   if (kind == "noise_scale") return f::NoiseScale{e.number("factor", Range::non_negative, f::NoiseScale{}.factor)};
   if (kind == "imu_bias") {
-    return f::ImuBias{e.number("yaw_rate_bias_rad_s", Range::any, f::ImuBias{}.yaw_rate_bias_rad_s)};
+    return f::ImuBias{e.quantity("yaw_rate_bias", "rad/s", Range::any, f::ImuBias{}.yaw_rate_bias_rad_s)};
   }
   if (kind == "imu_sign_error") return f::ImuSignError{};
   if (kind == "battery_sag") {
     const f::BatterySag d;
-    return f::BatterySag{e.number("voltage_drop_v", Range::non_negative, d.voltage_drop_v),
-                         e.number("extra_resistance_ohm", Range::non_negative, d.extra_resistance_ohm)};
+    return f::BatterySag{e.quantity("voltage_drop", "V", Range::non_negative, d.voltage_drop_v),
+                         e.quantity("extra_resistance", "ohm", Range::non_negative, d.extra_resistance_ohm)};
   }
   if (kind == "low_friction_patch") return f::LowFrictionPatch{};
   return std::nullopt;

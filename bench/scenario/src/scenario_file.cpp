@@ -26,6 +26,12 @@ constexpr config::OldForm kOldForms[] = {
     {"wheel_speed_rad_s", "wheel_speed", "rad/s"},
     {"port_target_counts", "port_target", "counts"},
     {"port_bemf_counts", "port_bemf", "counts"},
+    {"hold_us", "hold", "us"},
+    {"delay_us", "delay", "us"},
+    {"jitter_us", "jitter", "us"},
+    {"yaw_rate_bias_rad_s", "yaw_rate_bias", "rad/s"},
+    {"voltage_drop_v", "voltage_drop", "V"},
+    {"extra_resistance_ohm", "extra_resistance", "ohm"},
 };
 constexpr config::FileKind kScenarioFile{"scenario file", "docs/scenario-file.md", kOldForms};
 

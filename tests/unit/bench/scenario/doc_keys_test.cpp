@@ -40,7 +40,7 @@ link: inproc
 max_duration: 5 s
 sample_period: 10 ms
 faults:
-  - {kind: delay, direction: both, delay_us: 100, at_step: a, offset: 1 s, duration: 1 s}
+  - {kind: delay, direction: both, delay: 100 us, at_step: a, offset: 1 s, duration: 1 s}
 mission:
   - drive_angle: {direction: 30 deg, distance: 5 cm, speed: 0.5, heading: 0 deg, name: a}
     timeout: 3 s

@@ -94,7 +94,7 @@ TEST(LinkFaultRunner, ASilenceTowardsTheFirmwareOnlyTripsItsWatchdogWhileTheBenc
 TEST(LinkFaultRunner, AFaultyRunIsTheSameForTheSameSeedAndDiffersForAnother) {
   const Scenario scenario = forward_with(
       "  - {kind: bit_errors, rate_per_bit: 0.001, at: 0.5 s, duration: 1 s}\n"
-      "  - {kind: delay, delay_us: 20000, jitter_us: 10000, at: 1.5 s, duration: 1 s}");
+      "  - {kind: delay, delay: 20 ms, jitter: 10 ms, at: 1.5 s, duration: 1 s}");
   const trace::Trace first = run(scenario, 3);
   EXPECT_EQ(first, run(scenario, 3));
   EXPECT_NE(first.wire_events, run(scenario, 4).wire_events);

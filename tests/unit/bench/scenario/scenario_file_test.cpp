@@ -89,6 +89,14 @@ TEST(ScenarioFile, TheOldFormIsRefusedWithItsReplacementLine) {
               StartsWith("test.yaml:13:17: 'degrees' is the old form; write 'angle: 90 deg'"));
 }
 
+TEST(ScenarioFile, AFaultParameterOfTheOldFormIsRefusedWithItsReplacementLine) {
+  const std::string faulted = replaced(kValidMecanum, "max_duration: 10 s",
+                                       "max_duration: 10 s\nfaults:\n  - {kind: delay, delay_us: 30000, at: 0 s}");
+  EXPECT_THAT(load_error(faulted), HasSubstr("'delay_us' is the old form; write 'delay: 30000 us'"));
+  EXPECT_THAT(load_error(replaced(faulted, "kind: delay, delay_us: 30000", "kind: battery_sag, voltage_drop_v: 1.5")),
+              HasSubstr("'voltage_drop_v' is the old form; write 'voltage_drop: 1.5 V'"));
+}
+
 TEST(ScenarioFile, DecimalUnitsAreExact) {
   // The DSL counts in cm: 0.2 m is read as the very 20 the old `cm: 20` gave.
   const Scenario metres = test::parse(replaced(kValidMecanum, "20 cm", "0.2 m")).scenario;
