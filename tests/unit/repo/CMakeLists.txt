@@ -23,4 +23,5 @@ endif()
 add_test(NAME repo.command_line_vocabulary
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/command_line_vocabulary.py ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR})
-set_tests_properties(repo.command_line_vocabulary PROPERTIES LABELS unit TIMEOUT 120)
+# It runs both executables, which the sanitizer trees do not build: an integration test.
+set_tests_properties(repo.command_line_vocabulary PROPERTIES LABELS integration TIMEOUT 120)

@@ -49,7 +49,9 @@ class WheelMap {
   using WheelId = Wheel;
   static constexpr std::size_t kCount = WheelsOf<Wheel>::kAll.size();
 
-  WheelMap() = default;
+  // Constrained, not defaulted: a defaulted one would make clang check the member initializer
+  // of a T that has no default (MotorAdapter) wherever the type is asked about.
+  WheelMap() requires std::is_default_constructible_v<T> : values_{} {}
 
   // One value per wheel, make(wheel) called for each in the drivetrain's order.
   template <class Make>
@@ -90,7 +92,7 @@ class WheelMap {
     return WheelMap(std::array<T, kCount>{make(WheelsOf<Wheel>::kAll[I])...});
   }
 
-  std::array<T, kCount> values_{};
+  std::array<T, kCount> values_;
 };
 
 template <class T>
