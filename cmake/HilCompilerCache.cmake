@@ -1,4 +1,4 @@
-# Every compile of every tree (release, asan, fuzz, the Cortex-M4 cross build) goes through ccache,
+# Every compile of the host trees (release, asan, fuzz) goes through ccache,
 # so a rebuild, a second tree with the same flags, or a clone in another folder reuses what was
 # compiled before. base_dir is this clone's root: ccache rewrites the paths under it relative to
 # the build directory before hashing, so /tmp/a/stack/src/x.cpp and /tmp/b/stack/src/x.cpp share
@@ -10,7 +10,12 @@
 # ../../../tests/unit/protocol/cobs_test.cpp, relative to the target's build directory, or
 # ./tests/unit/protocol/cobs_test.cpp in a unity source, which includes files by absolute path.
 option(HIL_CCACHE "Compile through ccache (Debian package ccache) with base_dir at the source tree" ON)
-if(HIL_CCACHE)
+# Not the Cortex-M4 tree: its objects also write stack records (-fstack-usage,
+# -fcallgraph-info=su; cmake/arm-none-eabi-cortex-m4.cmake) that the worst-case stack check
+# reads, and a cache hit restores the object without them. The tree is 35 objects.
+if(HIL_CCACHE AND HIL_CORTEX_M4_STACK_FLAGS)
+  message(STATUS "Not compiling through ccache: this tree writes stack records a cache hit would not restore")
+elseif(HIL_CCACHE)
   find_program(HIL_CCACHE_PROGRAM ccache)
   if(NOT HIL_CCACHE_PROGRAM)
     message(FATAL_ERROR "HIL_CCACHE is ON but ccache is not on PATH. Install it "
