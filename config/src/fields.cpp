@@ -318,6 +318,11 @@ std::string Fields::text(const std::string& key, std::optional<std::string> fall
 
 std::string Fields::choice(const std::string& key, std::initializer_list<const char*> options,
                            std::optional<std::string> fallback) {
+  return choice(key, std::span<const char* const>(options.begin(), options.size()), std::move(fallback));
+}
+
+std::string Fields::choice(const std::string& key, std::span<const char* const> options,
+                           std::optional<std::string> fallback) {
   const std::string value = text(key, std::move(fallback));
   std::string listed;
   for (const char* option : options) {

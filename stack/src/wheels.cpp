@@ -1,5 +1,8 @@
 #include "hil/stack/wheels.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace hil::stack {
 
 std::string_view to_string(Drivetrain drivetrain) {
@@ -18,6 +21,12 @@ std::string_view to_string(MecanumWheel wheel) {
     case MecanumWheel::back_right: return "back_right";
   }
   return "unknown";
+}
+
+void throw_wheel_of_other_drivetrain(Drivetrain held, Drivetrain asked, std::string_view wheel) {
+  throw std::logic_error("the " + std::string(to_string(asked)) + " wheel " + std::string(wheel) +
+                         " was asked of a " + std::string(to_string(held)) +
+                         " robot's wheels: two wheel maps of different robots were mixed");
 }
 
 }  // namespace hil::stack

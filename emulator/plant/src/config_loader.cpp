@@ -156,9 +156,7 @@ void read_wiring(Fields& root, PlantConfig& config) {
     if (config.wiring[port].connected) {
       entry.fail("port", "port " + std::to_string(port) + " is wired twice; give each port one wiring entry");
     }
-    const std::string wheel = differential
-                                  ? entry.choice("wheel", {"left", "right"})
-                                  : entry.choice("wheel", {"front_left", "front_right", "back_left", "back_right"});
+    const std::string wheel = entry.choice("wheel", names);
     const std::uint8_t wheel_index = index_of(wheel, names);
     if (wheel_taken[wheel_index]) {
       entry.fail("wheel", "wheel " + wheel + " is driven by two ports; wire each wheel to exactly one port");

@@ -111,6 +111,9 @@ class Fields {
   [[nodiscard]] std::string choice(const std::string& key,
                                    std::initializer_list<const char*> options,
                                    std::optional<std::string> fallback = std::nullopt);
+  // The same, for a vocabulary the caller also indexes (a table of names).
+  [[nodiscard]] std::string choice(const std::string& key, std::span<const char* const> options,
+                                   std::optional<std::string> fallback = std::nullopt);
   // The scalars of a list (absent: none), each with where it stands.
   [[nodiscard]] std::vector<ListText> texts(const std::string& key);
 

@@ -130,16 +130,29 @@ void for_each_wheel(const Wheels<T>& wheels, F&& f) {
   std::visit([&](const auto& map) { map.for_each(f); }, wheels);
 }
 
+// Thrown by at() when a wheel of one drivetrain is asked of the other's wheels: a programming
+// error (two maps of different robots mixed), named so the message says which.
+[[noreturn]] void throw_wheel_of_other_drivetrain(Drivetrain held, Drivetrain asked,
+                                                  std::string_view wheel);
+
 // The value of `wheel` among wheels of its own drivetrain, for code that walks one robot's wheels
-// and reads another map of the same robot on the way. Throws std::bad_variant_access when
-// `wheels` are the other drivetrain's.
+// and reads another map of the same robot on the way. Throws std::logic_error when `wheels` are
+// the other drivetrain's.
 template <class T, class Wheel>
 [[nodiscard]] T& at(Wheels<T>& wheels, Wheel wheel) {
-  return std::get<WheelMap<T, Wheel>>(wheels)[wheel];
+  auto* map = std::get_if<WheelMap<T, Wheel>>(&wheels);
+  if (map == nullptr) {
+    throw_wheel_of_other_drivetrain(drivetrain_of(wheels), WheelsOf<Wheel>::kDrivetrain, to_string(wheel));
+  }
+  return (*map)[wheel];
 }
 template <class T, class Wheel>
 [[nodiscard]] const T& at(const Wheels<T>& wheels, Wheel wheel) {
-  return std::get<WheelMap<T, Wheel>>(wheels)[wheel];
+  const auto* map = std::get_if<WheelMap<T, Wheel>>(&wheels);
+  if (map == nullptr) {
+    throw_wheel_of_other_drivetrain(drivetrain_of(wheels), WheelsOf<Wheel>::kDrivetrain, to_string(wheel));
+  }
+  return (*map)[wheel];
 }
 
 // The same wheels, each value f(wheel, value); f gives one type for both drivetrains.
