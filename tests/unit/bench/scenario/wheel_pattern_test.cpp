@@ -74,10 +74,11 @@ TEST(WheelPattern, UncheckedWheelsAreIgnored) {
 }
 
 TEST(WheelPattern, PortCommandsAreExplainedByPort) {
-  using C = CommandSign;
-  const std::vector<std::optional<C>> expected = {C::positive, C::negative, C::positive, C::negative};
+  using Sign = CommandSign;
+  const std::vector<std::optional<Sign>> expected = {Sign::positive, Sign::negative, Sign::positive,
+                                                     Sign::negative};
   const std::vector<double> integral = {900.0, 880.0, -950.0, -930.0};
-  const std::vector<C> observed = classify_commands(integral, 1.0);
+  const std::vector<Sign> observed = classify_commands(integral, 1.0);
   const auto problems = explain_commands(expected, observed);
   ASSERT_EQ(problems.size(), 1U);
   EXPECT_THAT(problems[0], HasSubstr("port 1 and port 2 commands look swapped"));
