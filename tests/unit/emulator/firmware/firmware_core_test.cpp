@@ -242,6 +242,44 @@ TEST_P(FirmwareCoreTest, PowerOnResetForgetsTheHandshake) {
   EXPECT_EQ(core.uptime_us(), 0U);
 }
 
+class FirmwareCanTest : public ::testing::Test {
+ protected:
+  FirmwareCanTest() : core(hw, can_config()) {}
+  static FirmwareConfig can_config() {
+    FirmwareConfig c;
+    c.link = LinkKind::kCan;
+    return c;
+  }
+  FakeHardware hw;
+  FirmwareCore core;
+  HostLink host{hw, true};
+};
+
+TEST_F(FirmwareCanTest, DuplicatesAndExtendedFramesAreCountedButNotAnswered) {
+  // protocol/SPEC.md section 8: a repeated rolling counter is dropped and counted; an extended
+  // frame is outside the mapping, dropped without a reply.
+  host.send(proto::Hello{proto::kProtocolVersion});
+  hw.run(core, 2000);
+  host.collect();
+  host.clear();
+  proto::CanFrame pwm;
+  const auto payload = hil::emulator::test::encode_host_payload(proto::MotorPwm{0, 100});
+  ASSERT_EQ(proto::encode_can_record(static_cast<std::uint8_t>(proto::MessageId::MotorPwm),
+                                     proto::kDefaultNodeId, 7, payload.view(), pwm),
+            proto::Error::Ok);
+  hw.can_in.push_back(pwm);
+  hw.can_in.push_back(pwm);
+  proto::CanFrame extended = pwm;
+  extended.id = 0x1234;
+  hw.can_in.push_back(extended);
+  hw.run(core, 3000);
+  host.collect();
+  EXPECT_TRUE(host.all<proto::Ack>().empty());
+  EXPECT_EQ(core.motors().channel(0).mode(), MotorMode::kPwm);
+  EXPECT_EQ(core.link_counters().count_of(proto::Error::Duplicate), 1U);
+  EXPECT_EQ(core.link_counters().count_of(proto::Error::BadCanId), 1U);
+}
+
 INSTANTIATE_TEST_SUITE_P(Links, FirmwareCoreTest, ::testing::Values(LinkKind::kSerial, LinkKind::kCan),
                          [](const ::testing::TestParamInfo<LinkKind>& param_info) {
                            return param_info.param == LinkKind::kCan ? std::string("Can")
