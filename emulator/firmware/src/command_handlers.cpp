@@ -49,8 +49,10 @@ void FirmwareCore::refuse(std::uint8_t id, std::uint8_t sequence, proto::Error e
 
 FirmwareCore::Outcome FirmwareCore::gate(proto::MessageId id) const {
   using Id = proto::MessageId;
-  if (id == Id::Hello || id == Id::EmergencyStop) {
-    return Outcome{};  // the handshake itself, and stopping, are always possible
+  if (id == Id::Hello || id == Id::EmergencyStop || id == Id::Heartbeat) {
+    // The handshake itself and stopping are always possible; a heartbeat may start before the
+    // handshake ends, and its timeout then holds from the moment the versions agree.
+    return Outcome{};
   }
   if (!versions_agreed_) {
     return Outcome{proto::Error::VersionNotAgreed, Reply::kAck};

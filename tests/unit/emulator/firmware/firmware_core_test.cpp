@@ -118,6 +118,8 @@ TEST_P(FirmwareCoreTest, SpeedModeIsAcknowledgedAndRefusesClosedLoop) {
 }
 
 TEST_P(FirmwareCoreTest, WatchdogTripsWithinOneControlPeriodOfTheTimeout) {
+  // protocol/SPEC.md section 3.2: before the first Heartbeat the timeout is 500 ms.
+  ASSERT_EQ(kDefaultWatchdogTimeoutMs, 500U);
   handshake();
   const std::uint32_t sent_us = hw.now_us;
   host.send(proto::MotorPwm{2, 250});
@@ -127,13 +129,13 @@ TEST_P(FirmwareCoreTest, WatchdogTripsWithinOneControlPeriodOfTheTimeout) {
   const std::uint32_t fed_us = core.watchdog().deadline_us() - kDefaultWatchdogTimeoutMs * 1000U;
   ASSERT_LE(fed_us - sent_us, 1000U);
   std::uint32_t tripped_us = 0;
-  while (tripped_us == 0 && hw.now_us - fed_us < 300000U) {
+  while (tripped_us == 0 && hw.now_us - fed_us < 600000U) {
     hw.run(core, 100);
     if (core.motors().channel(2).mode() == MotorMode::kOff) {
       tripped_us = hw.now_us;
     }
   }
-  ASSERT_NE(tripped_us, 0U) << "no trip within 300 ms";
+  ASSERT_NE(tripped_us, 0U) << "no trip within 600 ms";
   EXPECT_EQ(hw.bridges[2].state, BridgeState::kCoast);
   // Not before the timeout, and at most one control period (plus the 100 us polling step of
   // this test) after it.
@@ -152,6 +154,23 @@ TEST_P(FirmwareCoreTest, WatchdogTripsWithinOneControlPeriodOfTheTimeout) {
   host.send(proto::MotorPwm{2, 250});
   run_us(1000);
   EXPECT_EQ(core.motors().channel(2).mode(), MotorMode::kPwm);
+}
+
+TEST_P(FirmwareCoreTest, HeartbeatIsAcceptedBeforeTheHandshakeAndItsTimeoutHoldsAfterIt) {
+  // protocol/SPEC.md section 3.1: Hello, Heartbeat and EmergencyStop are always accepted.
+  host.send(proto::Heartbeat{120});
+  run_us(2000);
+  ASSERT_EQ(acks().size(), 1U);
+  EXPECT_EQ(acks()[0].message_id, static_cast<std::uint8_t>(proto::MessageId::Heartbeat));
+  EXPECT_EQ(acks()[0].result, proto::Error::Ok);
+  EXPECT_FALSE(core.watchdog().armed()) << "nothing can move before the versions agree";
+  handshake();
+  host.send(proto::MotorPwm{1, 200});
+  run_us(2000);
+  ASSERT_EQ(core.motors().channel(1).mode(), MotorMode::kPwm);
+  // Silent from here: the heartbeat's 120 ms hold, not the 500 ms default.
+  run_us(120000 + kBemfSlotPeriodUs);
+  EXPECT_EQ(core.motors().channel(1).mode(), MotorMode::kOff);
 }
 
 TEST_P(FirmwareCoreTest, HeartbeatSetsTheTimeoutAndKeepsTheLinkAlive) {

@@ -86,7 +86,7 @@ class FirmwareCore final : private RecordReceiver {
   Outcome handle(const hil::protocol::PidGains& message);
   Outcome handle(const hil::protocol::ControlLimits& message);
   Outcome handle(const hil::protocol::BemfOffset& message);
-  // The version gate (everything but Hello and EmergencyStop) and the emergency-stop latch
+  // The version gate (everything but Hello, Heartbeat and EmergencyStop) and the emergency-stop latch
   // (motor commands), checked before any handler runs.
   Outcome gate(hil::protocol::MessageId id) const;
   static Outcome result_of(CommandResult result, Reply on_success);

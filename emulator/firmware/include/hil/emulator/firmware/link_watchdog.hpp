@@ -7,7 +7,8 @@
 
 namespace hil::emulator::firmware {
 
-inline constexpr std::uint32_t kDefaultWatchdogTimeoutMs = 250;
+// Until a Heartbeat states a timeout (protocol/SPEC.md, section 3).
+inline constexpr std::uint32_t kDefaultWatchdogTimeoutMs = 500;
 inline constexpr std::uint32_t kMaxWatchdogTimeoutMs = 60000;
 
 class LinkWatchdog {
