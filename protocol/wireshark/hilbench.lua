@@ -71,6 +71,7 @@ local NAMES_Error = {
   [16] = "Duplicate",
   [17] = "BadCanId",
   [18] = "RecordTooLarge",
+  [19] = "MoveCannotFinish",
 }
 local NAMES_MotorMode = {
   [0] = "Off",
@@ -296,9 +297,9 @@ local MESSAGES = {
       {name = "sequence", offset = 8, bits = 8, signed = false, raw_min = 0, raw_max = 255,
        scale = 1, format = "%.0f", unit = "", names = nil,
        pf = ProtoField.uint8("hilbench.ack.sequence", "sequence", base.DEC, nil, nil, "serial frame sequence, or CAN rolling counter, of the message answered; raw 0 .. 255, u8")},
-      {name = "result", offset = 16, bits = 8, signed = false, raw_min = 0, raw_max = 18,
+      {name = "result", offset = 16, bits = 8, signed = false, raw_min = 0, raw_max = 19,
        scale = 1, format = "%.0f", unit = "", names = NAMES_Error,
-       pf = ProtoField.uint8("hilbench.ack.result", "result", base.DEC, NAMES_Error, nil, "Ok, or the error code (table Error codes); raw 0 .. 18, u8")},
+       pf = ProtoField.uint8("hilbench.ack.result", "result", base.DEC, NAMES_Error, nil, "Ok, or the error code (table Error codes); raw 0 .. 19, u8")},
     },
   },
   [0x23] = {
@@ -416,9 +417,9 @@ local MESSAGES = {
       {name = "frames_lost", offset = 32, bits = 16, signed = false, raw_min = 0, raw_max = 65535,
        scale = 1, format = "%.0f", unit = "", names = nil,
        pf = ProtoField.uint16("hilbench.link_statistics.frames_lost", "frames_lost", base.DEC, nil, nil, "sequence or counter gaps; raw 0 .. 65535, u16")},
-      {name = "last_error", offset = 48, bits = 8, signed = false, raw_min = 0, raw_max = 18,
+      {name = "last_error", offset = 48, bits = 8, signed = false, raw_min = 0, raw_max = 19,
        scale = 1, format = "%.0f", unit = "", names = NAMES_Error,
-       pf = ProtoField.uint8("hilbench.link_statistics.last_error", "last_error", base.DEC, NAMES_Error, nil, "most recent receive error, Ok if none; raw 0 .. 18, u8")},
+       pf = ProtoField.uint8("hilbench.link_statistics.last_error", "last_error", base.DEC, NAMES_Error, nil, "most recent receive error, Ok if none; raw 0 .. 19, u8")},
     },
   },
 }

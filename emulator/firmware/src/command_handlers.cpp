@@ -20,6 +20,11 @@ void FirmwareCore::on_record(std::uint8_t id, std::uint8_t sequence,
           if (outcome.error == proto::Error::Ok) {
             outcome = handle(message);
           }
+          if constexpr (std::is_same_v<Message, proto::MotorPosition>) {
+            if (outcome.error == proto::Error::Ok) {
+              position_sequences_[message.motor] = sequence;  // what a give-up's Ack names
+            }
+          }
         }
       });
   if (decoded != proto::Error::Ok) {
@@ -157,6 +162,15 @@ FirmwareCore::Outcome FirmwareCore::handle(const proto::ControlLimits& message) 
 
 FirmwareCore::Outcome FirmwareCore::handle(const proto::BemfOffset& message) {
   return result_of(motors_.set_offset(message.motor, message.offset_counts), Reply::kAck);
+}
+
+void FirmwareCore::report_abandoned_moves() {
+  for (std::uint8_t port = 0; port < kMotorPorts; ++port) {
+    if (motors_.take_abandoned_move(port)) {
+      send_ack(static_cast<std::uint8_t>(proto::MessageId::MotorPosition),
+               position_sequences_[port], proto::Error::MoveCannotFinish);
+    }
+  }
 }
 
 void FirmwareCore::send_ack(std::uint8_t id, std::uint8_t sequence, proto::Error result) {

@@ -24,6 +24,7 @@ void FirmwareCore::reset() {
   watchdog_fault_ = false;
   invalid_command_seen_ = false;
   reported_aborts_ = 0;
+  position_sequences_ = {};
   uptime_us_ = 0;
   last_service_us_ = now;
   next_imu_us_ = now;
@@ -57,6 +58,7 @@ void FirmwareCore::service() {
   link().poll(hardware_, *this);
   check_watchdog(now);
   motors_.service();
+  report_abandoned_moves();
   poll_imu(now);
   send_telemetry(now);
   if (!link().flush(hardware_)) {

@@ -51,6 +51,12 @@ void MotorChannel::set_position_goal(std::int32_t goal_ticks, std::int32_t speed
 
 void MotorChannel::reset_position() { position_count_us_ = 0; }
 
+bool MotorChannel::take_abandoned_move() {
+  const bool abandoned = move_abandoned_;
+  move_abandoned_ = false;
+  return abandoned;
+}
+
 void MotorChannel::drop_measurement() {
   filter_.reset();
   bemf_counts_ = 0;
@@ -105,7 +111,14 @@ BridgeOutput MotorChannel::control_update(std::uint32_t now_us, const PidLimits&
       output_ = closed_loop(static_cast<float>(velocity_target_counts_), dt_s, limits);
       break;
     case MotorMode::kMoveToPosition: {
-      const MtpStep step = mtp_.step(position_ticks());
+      const MtpStep step = mtp_.step(position_ticks(), now_us);
+      if (step.gave_up) {
+        // The move ends as a MotorStop{brake} would end it; the host learns why from the Ack.
+        enter(MotorMode::kBrake);
+        move_abandoned_ = true;
+        output_ = BridgeOutput{BridgeState::kShortBrake, 0};
+        break;
+      }
       if (step.clear_integral) {
         pid_.clear_integral();
       }

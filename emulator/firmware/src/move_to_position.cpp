@@ -12,6 +12,7 @@ void MoveToPosition::set_goal(std::int32_t goal_ticks, std::int32_t speed_limit_
     goal_ticks_ = goal_ticks;
     profile_counts_ = 0.0F;
     done_ = false;
+    tracking_ = false;
   }
 }
 
@@ -20,16 +21,32 @@ void MoveToPosition::reset() {
   limit_counts_ = kMtpDefaultLimitCounts;
   profile_counts_ = 0.0F;
   done_ = false;
+  tracking_ = false;
 }
 
-MtpStep MoveToPosition::step(std::int32_t position_ticks) {
+bool MoveToPosition::stuck(std::int64_t distance_ticks, std::uint32_t now_us) {
+  if (!tracking_ || distance_ticks < closest_ticks_) {
+    tracking_ = true;
+    closest_ticks_ = distance_ticks;
+    closest_at_us_ = now_us;
+    return false;
+  }
+  return now_us - closest_at_us_ >= kMtpNoProgressUs;
+}
+
+MtpStep MoveToPosition::step(std::int32_t position_ticks, std::uint32_t now_us) {
   const std::int64_t error = static_cast<std::int64_t>(goal_ticks_) - position_ticks;
   if (done_ || (error >= -kMtpDoneToleranceTicks && error <= kMtpDoneToleranceTicks)) {
     done_ = true;
     profile_counts_ = 0.0F;
     return MtpStep{true, 0.0F, true};
   }
-  const auto magnitude = static_cast<float>(error > 0 ? error : -error);
+  const std::int64_t distance_ticks = error > 0 ? error : -error;
+  if (stuck(distance_ticks, now_us)) {
+    profile_counts_ = 0.0F;
+    return MtpStep{true, 0.0F, true, true};
+  }
+  const auto magnitude = static_cast<float>(distance_ticks);
   const float curve = std::min(std::max(std::sqrt(2.0F * kMtpCurveDecel * magnitude),
                                         kMtpMinSpeedCounts),
                                limit_counts_);

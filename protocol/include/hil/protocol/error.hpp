@@ -26,7 +26,8 @@ namespace hil::protocol {
   X(BadRecordLayout, 15, "record headers do not tile the frame exactly")                       \
   X(Duplicate, 16, "same sequence (serial) or rolling counter (CAN) as the previous one")      \
   X(BadCanId, 17, "CAN identifier is extended, or its message id is not defined")              \
-  X(RecordTooLarge, 18, "the record does not fit the frame under construction")
+  X(RecordTooLarge, 18, "the record does not fit the frame under construction")             \
+  X(MoveCannotFinish, 19, "move-to-position came no closer to its goal for 1 s: motor braked")
 
 enum class Error : std::uint8_t {
 #define HIL_PROTOCOL_ERROR_ENUM(name, value, doc) name = value,
@@ -34,7 +35,7 @@ enum class Error : std::uint8_t {
 #undef HIL_PROTOCOL_ERROR_ENUM
 };
 
-inline constexpr std::int64_t kErrorCodeMax = 18;
+inline constexpr std::int64_t kErrorCodeMax = 19;
 
 // Stable identifier of the code, e.g. "BadCrc"; "?" for values outside the enum.
 const char* to_string(Error error);

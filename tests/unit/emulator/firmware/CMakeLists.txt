@@ -4,7 +4,8 @@ hil_add_gtest(hil_firmware_unit_tests LABELS unit
   SOURCES signal_chain_test.cpp motor_control_test.cpp firmware_core_test.cpp plant_exchange_test.cpp
   LIBS hil::firmware)
 
-# The emulator assembly over the real plant (determinism, seeds, firmware fault hooks).
+# The emulator assembly over the real plant (determinism, seeds, firmware fault hooks,
+# move-to-position through the protocol).
 hil_add_gtest(hil_emulator_assembly_tests LABELS unit
-  SOURCES emulator_determinism_test.cpp emulator_fault_hooks_test.cpp
+  SOURCES emulator_determinism_test.cpp emulator_fault_hooks_test.cpp move_to_position_plant_test.cpp
   LIBS hil::emulator)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../host_serial.hpp"
+#include "sim_time.hpp"
 #include "hil/emulator/emulator.hpp"
 #include "hil/protocol/serial.hpp"
 
@@ -18,7 +19,7 @@ namespace {
 namespace proto = hil::protocol;
 using firmware::MotorMode;
 
-constexpr std::uint64_t kMs = 1000;
+using test::kMs;
 
 class DrivenEmulator : public ::testing::Test {
  protected:

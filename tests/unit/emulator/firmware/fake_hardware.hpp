@@ -111,6 +111,7 @@ class FakeHardware : public Hardware {
   std::vector<std::uint32_t> imu_reads;
   double speed_counts[kMotorPorts] = {};
   double offset_counts[kMotorPorts] = {};
+  bool stalled[kMotorPorts] = {};  // a jammed wheel: its motor never turns, whatever the drive
   std::deque<double> glitches;  // replace the next terminal readings, one each
   std::uint16_t battery_adc = 2400;
   ImuSample imu{};
@@ -123,6 +124,10 @@ class FakeHardware : public Hardware {
 
  private:
   void step_motor(std::uint8_t port, double dt_s) {
+    if (stalled[port]) {
+      speed_counts[port] = 0.0;
+      return;
+    }
     const BridgeWrite& bridge = bridges[port];
     double target = 0.0;
     double tau = kCoastTauS;

@@ -173,6 +173,43 @@ TEST_P(FirmwareCoreTest, HeartbeatIsAcceptedBeforeTheHandshakeAndItsTimeoutHolds
   EXPECT_EQ(core.motors().channel(1).mode(), MotorMode::kOff);
 }
 
+TEST_P(FirmwareCoreTest, AMoveThatComesNoCloserForOneSecondGivesUpWithANack) {
+  // protocol/SPEC.md section 4: a move-to-position ends `done` or with
+  // Ack{MotorPosition, MoveCannotFinish} within kMtpNoProgressUs of its last progress.
+  handshake();
+  hw.stalled[0] = true;  // the wheel cannot turn: BEMF and position stay at zero
+  host.send(proto::MotorPosition{0, 500, 0});
+  std::uint32_t given_up_us = 0;
+  const std::uint32_t sent_us = hw.now_us;
+  while (given_up_us == 0 && hw.now_us - sent_us < 2000000U) {
+    host.send(proto::Heartbeat{250});
+    run_us(10000);
+    for (const proto::Ack& ack : acks()) {
+      if (ack.result == proto::Error::MoveCannotFinish) {
+        given_up_us = hw.now_us;
+        EXPECT_EQ(ack.message_id, static_cast<std::uint8_t>(proto::MessageId::MotorPosition));
+      }
+    }
+  }
+  ASSERT_NE(given_up_us, 0U) << "no MoveCannotFinish within 2 s";
+  // No progress from the first control update on, so the give-up comes 1 s after the command,
+  // seen at the next 10 ms poll of this loop plus the first update's latency (one BEMF cycle).
+  EXPECT_GE(given_up_us - sent_us, kMtpNoProgressUs);
+  EXPECT_LE(given_up_us - sent_us, kMtpNoProgressUs + 10000U + kBemfMeasurePeriodUs);
+  EXPECT_EQ(core.motors().channel(0).mode(), MotorMode::kBrake);
+  EXPECT_FALSE(core.motors().channel(0).done());
+  EXPECT_EQ(hw.bridges[0].state, BridgeState::kShortBrake);
+  EXPECT_EQ(core.status_flags() & proto::status_flag::kInvalidCommand, 0)
+      << "a give-up is not a refused command";
+  // Reported once; a new MotorPosition starts a new move.
+  host.clear();
+  run_us(200000);
+  EXPECT_TRUE(acks().empty());
+  host.send(proto::MotorPosition{0, 500, 0});
+  run_us(kBemfMeasurePeriodUs);
+  EXPECT_EQ(core.motors().channel(0).mode(), MotorMode::kMoveToPosition);
+}
+
 TEST_P(FirmwareCoreTest, HeartbeatSetsTheTimeoutAndKeepsTheLinkAlive) {
   handshake();
   host.send(proto::Heartbeat{100});

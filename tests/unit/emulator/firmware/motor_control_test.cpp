@@ -180,21 +180,59 @@ TEST(MoveToPositionProfile, FollowsTheSquareRootCurveWithLimitedAcceleration) {
   MoveToPosition mtp;
   mtp.set_goal(100000, 250);
   // Far from the goal: acceleration-limited ramp, 150 counts per update, capped at the limit.
-  EXPECT_FLOAT_EQ(mtp.step(0).velocity_target_counts, 150.0F);
-  EXPECT_FLOAT_EQ(mtp.step(0).velocity_target_counts, 250.0F);
+  EXPECT_FLOAT_EQ(mtp.step(0, 0).velocity_target_counts, 150.0F);
+  EXPECT_FLOAT_EQ(mtp.step(0, 1250).velocity_target_counts, 250.0F);
   // Near the goal the curve sqrt(2 * 10 * |e|) takes over at once and drops the integral.
-  const MtpStep near = mtp.step(100000 - 500);
+  const MtpStep near = mtp.step(100000 - 500, 2500);
   EXPECT_FLOAT_EQ(near.velocity_target_counts, 100.0F);
   EXPECT_TRUE(near.clear_integral);
   // Just outside the tolerance the curve still gives sqrt(20 * 41).
-  EXPECT_FLOAT_EQ(mtp.step(100000 - 41).velocity_target_counts, 28.635642F);
+  EXPECT_FLOAT_EQ(mtp.step(100000 - 41, 3750).velocity_target_counts, 28.635642F);
   // Signed by the error; a limit <= 0 means 300, reached after two acceleration steps.
   MoveToPosition reverse;
   reverse.set_goal(-100000, -5);
-  EXPECT_FLOAT_EQ(reverse.step(0).velocity_target_counts, -150.0F);
-  EXPECT_FLOAT_EQ(reverse.step(0).velocity_target_counts, -300.0F);
-  EXPECT_FLOAT_EQ(reverse.step(0).velocity_target_counts, -300.0F);
-  EXPECT_TRUE(reverse.step(-100000 + 40).brake);
+  EXPECT_FLOAT_EQ(reverse.step(0, 0).velocity_target_counts, -150.0F);
+  EXPECT_FLOAT_EQ(reverse.step(0, 1250).velocity_target_counts, -300.0F);
+  EXPECT_FLOAT_EQ(reverse.step(0, 2500).velocity_target_counts, -300.0F);
+  EXPECT_TRUE(reverse.step(-100000 + 40, 3750).brake);
+}
+
+TEST(MoveToPositionProfile, GivesUpOneSecondAfterItsLastProgress) {
+  MoveToPosition mtp;
+  mtp.set_goal(1000, 0);
+  EXPECT_FALSE(mtp.step(0, 0).gave_up);
+  // Creeping closer, one tick at a time, keeps it going however slowly.
+  EXPECT_FALSE(mtp.step(1, kMtpNoProgressUs - 1).gave_up);
+  EXPECT_FALSE(mtp.step(2, 2 * kMtpNoProgressUs - 2).gave_up);
+  // Moving away is no progress; nor is standing still.
+  EXPECT_FALSE(mtp.step(-50, 3 * kMtpNoProgressUs - 3).gave_up);
+  const MtpStep stuck = mtp.step(2, 3 * kMtpNoProgressUs - 2);
+  EXPECT_TRUE(stuck.gave_up);
+  EXPECT_TRUE(stuck.brake);
+  EXPECT_FLOAT_EQ(stuck.velocity_target_counts, 0.0F);
+  // The clock wraps after 71.6 min: durations are differences, so a wrap changes nothing.
+  MoveToPosition wrapped;
+  wrapped.set_goal(1000, 0);
+  EXPECT_FALSE(wrapped.step(0, 0xFFFFFF00U).gave_up);
+  EXPECT_FALSE(wrapped.step(0, 0xFFFFFF00U + kMtpNoProgressUs - 1).gave_up);
+  EXPECT_TRUE(wrapped.step(0, 0xFFFFFF00U + kMtpNoProgressUs).gave_up);
+  // A new goal starts the record afresh.
+  wrapped.set_goal(2000, 0);
+  EXPECT_FALSE(wrapped.step(0, 0xFFFFFF00U + 2 * kMtpNoProgressUs).gave_up);
+}
+
+TEST_F(MotorControlTest, AStuckMoveBrakesTheMotorAndReportsOnce) {
+  hw.stalled[1] = true;
+  ASSERT_EQ(control.set_position_goal(1, 800, 0), CommandResult::kOk);
+  hw.run(control, kMtpNoProgressUs - kBemfMeasurePeriodUs);
+  EXPECT_EQ(control.channel(1).mode(), MotorMode::kMoveToPosition);
+  EXPECT_FALSE(control.take_abandoned_move(1));
+  hw.run(control, 2 * kBemfMeasurePeriodUs);
+  EXPECT_EQ(control.channel(1).mode(), MotorMode::kBrake);
+  EXPECT_EQ(control.channel(1).output().state, BridgeState::kShortBrake);
+  EXPECT_TRUE(control.take_abandoned_move(1));
+  EXPECT_FALSE(control.take_abandoned_move(1));
+  EXPECT_FALSE(control.take_abandoned_move(0));
 }
 
 TEST_F(MotorControlTest, SpeedModeRefusesClosedLoopAndDropsTheWindows) {

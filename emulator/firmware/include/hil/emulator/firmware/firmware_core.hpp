@@ -7,6 +7,7 @@
 // the absolute time of its next timer event; service() runs every event due now and drains the
 // link. An emulator advances its plant exactly to each event, then calls service(); a real
 // STM32 port calls service() from its timer and link interrupts.
+#include <array>
 #include <cstdint>
 #include <span>
 
@@ -63,6 +64,8 @@ class FirmwareCore final : private RecordReceiver {
   void poll_imu(std::uint32_t now_us);
   void send_telemetry(std::uint32_t now_us);
   void send_status();
+  // Ack{MotorPosition, MoveCannotFinish} for every move-to-position that gave up.
+  void report_abandoned_moves();
   void send_ack(std::uint8_t id, std::uint8_t sequence, hil::protocol::Error result);
   template <class Message>
   void send(const Message& message);
@@ -103,6 +106,8 @@ class FirmwareCore final : private RecordReceiver {
   bool watchdog_fault_ = false;        // latched until a status reports it with the link back
   bool invalid_command_seen_ = false;  // since the last status
   std::uint32_t reported_aborts_ = 0;
+  // Sequence (serial) or rolling counter (CAN) of each motor's latest accepted MotorPosition.
+  std::array<std::uint8_t, kMotorPorts> position_sequences_{};
   std::uint64_t uptime_us_ = 0;
   std::uint32_t last_service_us_ = 0;
   std::uint32_t next_imu_us_ = 0;

@@ -44,6 +44,9 @@ class MotorChannel {
   BridgeOutput control_update(std::uint32_t now_us, const PidLimits& limits);
   // OFF, BRAKE and PWM need no measurement, so commands to them take effect at once.
   bool is_open_loop() const;
+  // True once after a move-to-position gave up (kMtpNoProgressUs without progress) and the
+  // channel switched itself to BRAKE.
+  bool take_abandoned_move();
 
   MotorMode mode() const { return mode_; }
   std::int32_t bemf_counts() const { return bemf_counts_; }
@@ -76,6 +79,7 @@ class MotorChannel {
   bool has_conversion_ = false;
   std::uint32_t last_control_us_ = 0;
   bool has_control_ = false;
+  bool move_abandoned_ = false;
   BridgeOutput output_;
 };
 

@@ -50,6 +50,8 @@ class MotorControl {
   void set_speed_mode(bool enabled);
   // Watchdog, emergency stop and shutdown: every motor to OFF (coast) at once.
   void coast_all();
+  // True once for each move-to-position that gave up since the last call (motor now braked).
+  bool take_abandoned_move(std::uint8_t port) { return channels_[port].take_abandoned_move(); }
 
   bool speed_mode() const { return speed_mode_; }
   const MotorChannel& channel(std::uint8_t port) const { return channels_[port]; }
