@@ -13,6 +13,7 @@ add_library(hil_stack
   src/trapezoid.cpp
   src/profiled_pid.cpp
   src/odometry.cpp
+  src/accel_calibration.cpp
   src/velocity_observer.cpp
   src/motion_guard.cpp
   src/motion.cpp

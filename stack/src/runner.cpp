@@ -1,5 +1,7 @@
 #include "hil/stack/runner.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -44,6 +46,14 @@ void check_limits(const RobotConfig& config) {
   if (!(config.guards.stall_observer_time_constant_s > 0.0)) {
     throw std::invalid_argument("guards: the stall observer time constant must be > 0");
   }
+  if (!(config.guards.accel_calibration_s >= 0.0)) {
+    throw std::invalid_argument("guards: the accelerometer calibration time must be >= 0");
+  }
+}
+
+std::optional<AccelCalibration> make_calibration(const Guards& guards) {
+  if (guards.accel_calibration_s == 0.0) return std::nullopt;
+  return AccelCalibration(guards.accel_calibration_s);
 }
 
 }  // namespace
@@ -56,6 +66,7 @@ Runner::Runner(Platform& platform, RobotConfig config)
       drive_(config_.drive),
       observer_(config_.guards.stall_observer_time_constant_s) {
   check_limits(config_);
+  calibration_ = make_calibration(config_.guards);
   state_.motors = map_wheels(adapters_, [](auto, const MotorAdapter& adapter) {
     return MotorState{adapter.port(), 0.0, 0.0, 0.0, MotorCommand::coast(), 0};
   });
@@ -84,6 +95,54 @@ void Runner::start(const Step& mission) {
     return;
   }
   state_.run = RunState::running;
+  state_.calibrating = calibration_.has_value();
+  calibrating_s_ = 0.0;
+  if (calibration_) calibration_->restart(platform_.imu());
+}
+
+void Runner::fail_before_moving(std::string name, std::string message) {
+  StepResult result;
+  result.name = std::move(name);
+  result.reason = TerminationReason::rejected;
+  result.message = std::move(message);
+  state_.finished_steps.push_back(std::move(result));
+  state_.run = RunState::failed;
+  state_.calibrating = false;
+  mission_.reset();
+}
+
+void Runner::calibrate(const TickFeedback& feedback) {
+  const char* const kName = "accelerometer calibration";
+  state_.plan = {};
+  state_.active_step.clear();
+  if (!state_.link_healthy) {
+    fail_before_moving(kName, "link to the firmware lost at t=" + std::to_string(feedback.now_s) +
+                                  " s before the mission started; check the cable/transport");
+    return;
+  }
+  double fastest_rad_s = 0.0;
+  for_each_wheel(adapters_, [&](auto, const MotorAdapter& adapter) {
+    fastest_rad_s = std::max(fastest_rad_s, std::abs(adapter.velocity_rad_s()));
+  });
+  calibrating_s_ += feedback.motion.dt_s;
+  if (calibration_->update(platform_.imu(), fastest_rad_s < kRestWheelSpeedRadS,
+                           feedback.motion.dt_s)) {
+    state_.accel_bias = calibration_->bias();
+    state_.calibrating = false;
+    observer_.set_accel_bias(state_.accel_bias);
+    observer_.reset(state_.measured, platform_.imu());
+    drive_.reset();
+    return;
+  }
+  if (calibrating_s_ >= kCalibrationPatienceS) {
+    fail_before_moving(
+        kName, "the robot did not stand still for " +
+                   std::to_string(calibration_->window_s()) + " s within " +
+                   std::to_string(kCalibrationPatienceS) + " s (a wheel turned at " +
+                   std::to_string(fastest_rad_s) +
+                   " rad/s); start the mission with the robot at rest, or set "
+                   "guards.accel_calibration to 0 s to trust the accelerometer uncalibrated");
+  }
 }
 
 RunState Runner::tick() {
@@ -95,7 +154,9 @@ RunState Runner::tick() {
   last_tick_us_ = now_us;
 
   const TickFeedback feedback = sense(dt_s);
-  run_mission(feedback);
+  if (state_.calibrating) calibrate(feedback);
+  // The first step starts in the very tick the calibration ends.
+  if (!state_.calibrating) run_mission(feedback);
   actuate(feedback);
   return state_.run;
 }

@@ -20,10 +20,12 @@ ChassisVelocity VelocityObserver::update(const ChassisVelocity& wheels, const Im
   // measured acceleration minus the turn's share: a body circling at constant speed reads a
   // centripetal acceleration while its body-frame velocity stays constant.
   const double w = imu.yaw_rate_rad_s;
-  const double vx_m_s = velocity_.vx_m_s + (imu.forward_accel_integral_m_s - forward_integral_m_s_) -
-                        w * velocity_.vy_m_s * dt_s;
-  const double vy_m_s = velocity_.vy_m_s + (imu.right_accel_integral_m_s - right_integral_m_s_) +
-                        w * velocity_.vx_m_s * dt_s;
+  const double forward_m_s =
+      imu.forward_accel_integral_m_s - forward_integral_m_s_ - bias_.forward_m_s2 * dt_s;
+  const double right_m_s =
+      imu.right_accel_integral_m_s - right_integral_m_s_ - bias_.right_m_s2 * dt_s;
+  const double vx_m_s = velocity_.vx_m_s + forward_m_s - w * velocity_.vy_m_s * dt_s;
+  const double vy_m_s = velocity_.vy_m_s + right_m_s + w * velocity_.vx_m_s * dt_s;
   forward_integral_m_s_ = imu.forward_accel_integral_m_s;
   right_integral_m_s_ = imu.right_accel_integral_m_s;
   velocity_.vx_m_s = vx_m_s + pull * (wheels.vx_m_s - vx_m_s);

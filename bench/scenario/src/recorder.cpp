@@ -100,12 +100,20 @@ void Recorder::mission_started() {
   const auto& wire = session_.wire_log();
   wire_out_seen_ = wire.host_to_firmware.size();
   wire_in_seen_ = wire.firmware_to_host.size();
-  if (!run_.steps.empty() && session_.runner().state().run == stack::RunState::running) {
-    run_.steps[0].started = true;
-    on_step_(scenario_.mission[0].step.name(), 0);
-  }
+  start_first_step(0);
   take_results(0);
   take_sample(0);
+}
+
+void Recorder::start_first_step(std::uint64_t t_us) {
+  const stack::StackState& stack = session_.runner().state();
+  if (run_.steps.empty() || run_.steps[0].started || stack.run != stack::RunState::running ||
+      stack.calibrating) {
+    return;
+  }
+  run_.steps[0].started = true;
+  run_.steps[0].start_us = t_us;
+  on_step_(scenario_.mission[0].step.name(), t_us);
 }
 
 void Recorder::take_results(std::uint64_t t_us) {
@@ -231,6 +239,7 @@ void Recorder::after_tick() {
   last_tick_us_ = now_us;
   const std::uint64_t t_us = now_us - start_us_;
   integrate(dt_s);
+  start_first_step(t_us);
   take_results(t_us);
   take_wire(t_us);
   take_sample(t_us);

@@ -22,7 +22,8 @@ class Recorder {
 
   Recorder(const Scenario& scenario, session::RunSession& session, StepStarted on_step);
 
-  // Right after session.start(): the start pose and the first step (or the rejection).
+  // Right after session.start(): the start pose and the first step (or the rejection). The first
+  // step starts once the stack's accelerometer calibration is over (runner.hpp).
   void mission_started();
   // After every session.tick().
   void after_tick();
@@ -37,6 +38,7 @@ class Recorder {
 
  private:
   void take_results(std::uint64_t t_us);
+  void start_first_step(std::uint64_t t_us);
   void integrate(double dt_s);
   void take_wire(std::uint64_t t_us);
   void take_sample(std::uint64_t t_us);

@@ -157,6 +157,8 @@ void read_guards(Fields r, Guards& g) {
       r.quantity("stall_duration", "s", Range::positive, d.stall_duration_s);
   g.stall_observer_time_constant_s = r.quantity("stall_observer_time_constant", "s",
                                                 Range::positive, d.stall_observer_time_constant_s);
+  g.accel_calibration_s =
+      r.quantity("accel_calibration", "s", Range::non_negative, d.accel_calibration_s);
   r.finish();
 }
 

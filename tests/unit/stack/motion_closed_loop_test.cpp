@@ -304,5 +304,80 @@ TEST(ClosedLoop, WheelsSlippingAtAWallStillEndTheStepStalled) {
   }
 }
 
+// An accelerometer bias of 50 mg (0.49 m/s^2, within the MPU-9250's +-60 mg zero-g tolerance)
+// along the travel would lift the observer's estimate by 0.49 m/s per second and hide the wall;
+// against it, it would drag the estimate below a free-running robot's speed and fake a stall. The
+// runner measures the bias at standstill before the first step, so neither happens.
+constexpr double kFiftyMg_m_s2 = 0.05 * 9.80665;
+
+StepResult wall_run(const RobotConfig& robot, double bias_m_s2, bool wall) {
+  MissionFixture f(robot);
+  f.platform.accel_bias.forward_m_s2 = bias_m_s2;
+  f.runner.start(drive_forward({.cm = 80}));
+  for (int i = 0; i < 170; ++i) {  // 0.2 s of calibration, then 1.5 s of driving
+    f.platform.advance(0.01);
+    (void)f.runner.tick();
+  }
+  f.platform.body_held = wall;
+  (void)testing::run_mission(f.runner, f.platform, 10.0);
+  return f.runner.state().finished_steps.back();
+}
+
+TEST(ClosedLoop, AnAccelerometerBiasOfFiftyMgNeitherHidesNorFakesAStall) {
+  for (const double bias_m_s2 : {kFiftyMg_m_s2, -kFiftyMg_m_s2}) {
+    const StepResult at_wall = wall_run(mecanum_robot(), bias_m_s2, true);
+    EXPECT_EQ(at_wall.reason, TerminationReason::stalled) << bias_m_s2 << ": " << at_wall.message;
+    EXPECT_LT(at_wall.duration_s, 2.0) << bias_m_s2;
+    const StepResult free_run = wall_run(mecanum_robot(), bias_m_s2, false);
+    EXPECT_EQ(free_run.reason, TerminationReason::distance_reached)
+        << bias_m_s2 << ": " << free_run.message;
+  }
+}
+
+TEST(ClosedLoop, UncalibratedTheSameBiasHidesAWallAndFakesAStall) {
+  // The control for the test above: without the standstill measurement the bias does what it
+  // would, so that test's pass is the calibration's doing.
+  RobotConfig robot = mecanum_robot();
+  robot.guards.accel_calibration_s = 0.0;
+  EXPECT_NE(wall_run(robot, kFiftyMg_m_s2, true).reason, TerminationReason::stalled);
+  EXPECT_EQ(wall_run(robot, -kFiftyMg_m_s2, false).reason, TerminationReason::stalled);
+}
+
+TEST(ClosedLoop, TheCalibrationMeasuresTheBiasAtStandstillBeforeTheFirstStep) {
+  MissionFixture f(mecanum_robot());
+  f.platform.accel_bias = {0.3, -0.2};
+  f.runner.start(drive_forward({.cm = 10}));
+  int ticks = 0;
+  while (f.runner.state().calibrating) {
+    EXPECT_EQ(f.runner.state().active_step, "");
+    f.platform.advance(0.01);
+    (void)f.runner.tick();
+    ++ticks;
+  }
+  // 0.2 s of 10 ms ticks; the robot never moved meanwhile.
+  EXPECT_EQ(ticks, 20);
+  EXPECT_EQ(f.platform.pose().x_m, 0.0);
+  // Exact: the double's integrals carry the bias times each tick.
+  EXPECT_NEAR(f.runner.state().accel_bias.forward_m_s2, 0.3, 1e-9);
+  EXPECT_NEAR(f.runner.state().accel_bias.right_m_s2, -0.2, 1e-9);
+}
+
+TEST(ClosedLoop, ARobotThatDoesNotStandStillFailsTheCalibrationSayingSo) {
+  MissionFixture f(mecanum_robot());
+  f.runner.start(drive_forward({.cm = 10}));
+  for (int i = 0; i < 250 && f.runner.state().run == RunState::running; ++i) {
+    // A wheel pushed along: 100 ticks/s, 0.31 rad/s.
+    f.platform.inject_position_jump(MecanumWheel::front_left, 1.0);
+    f.platform.advance(0.01);
+    (void)f.runner.tick();
+  }
+  ASSERT_EQ(f.runner.state().run, RunState::failed);
+  const StepResult& result = f.runner.state().finished_steps.back();
+  EXPECT_EQ(result.name, "accelerometer calibration");
+  EXPECT_EQ(result.reason, TerminationReason::rejected);
+  EXPECT_NE(result.message.find("did not stand still"), std::string::npos) << result.message;
+  EXPECT_NEAR(f.runner.state().time_s, kCalibrationPatienceS, 0.011);
+}
+
 }  // namespace
 }  // namespace hil::stack

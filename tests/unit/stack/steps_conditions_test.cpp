@@ -157,6 +157,10 @@ TEST(Steps, StallDetectedConditionOnOneMotor) {
 TEST(Steps, DigitalInputEndsAnUntilStep) {
   MissionFixture f(mecanum_robot());
   f.runner.start(strafe_left({.until = digital_is(5, true)}));
+  while (f.runner.state().calibrating) {  // the step starts after the accelerometer calibration
+    f.platform.advance(kTick);
+    (void)f.runner.tick();
+  }
   for (int i = 0; i < 100; ++i) {
     f.platform.advance(kTick);
     (void)f.runner.tick();

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "hil/stack/accel_calibration.hpp"
 #include "hil/stack/velocity_observer.hpp"
 
 namespace hil::stack {
@@ -69,6 +70,46 @@ TEST(VelocityObserver, ACircleAtConstantSpeedKeepsItsBodyFrameVelocity) {
   EXPECT_NEAR(observer.velocity().vx_m_s, 0.2, 0.002);
   EXPECT_NEAR(observer.velocity().vy_m_s, 0.0, 0.002);
   EXPECT_EQ(observer.velocity().wz_rad_s, 1.0);
+}
+
+TEST(VelocityObserver, TakesTheStandstillBiasOffEveryReading) {
+  // 0.5 m/s^2 of bias at rest: uncorrected the estimate climbs 0.5 m/s per second (less the pull
+  // toward the wheels); corrected it stays at the wheels' zero.
+  VelocityObserver raw(10.0);
+  VelocityObserver corrected(10.0);
+  corrected.set_accel_bias({0.5, -0.5});
+  ImuReading imu;
+  raw.reset({}, imu);
+  corrected.reset({}, imu);
+  for (int i = 0; i < 100; ++i) {
+    imu.forward_accel_integral_m_s += 0.5 * kDt_s;
+    imu.right_accel_integral_m_s -= 0.5 * kDt_s;
+    (void)raw.update({}, imu, kDt_s);
+    (void)corrected.update({}, imu, kDt_s);
+  }
+  EXPECT_GT(raw.velocity().vx_m_s, 0.45);
+  EXPECT_NEAR(corrected.velocity().vx_m_s, 0.0, 1e-12);
+  EXPECT_NEAR(corrected.velocity().vy_m_s, 0.0, 1e-12);
+}
+
+TEST(AccelCalibration, MeasuresTheMeanAtRestAndRestartsWhenAWheelTurns) {
+  AccelCalibration calibration(0.2);
+  ImuReading imu;
+  calibration.restart(imu);
+  // A push: the reading of a moving robot must not count.
+  imu.forward_accel_integral_m_s += 3.0 * kDt_s;
+  EXPECT_FALSE(calibration.update(imu, false, kDt_s));
+  for (int i = 0; i < 19; ++i) {
+    imu.forward_accel_integral_m_s += 0.1 * kDt_s;
+    imu.right_accel_integral_m_s += 0.2 * kDt_s;
+    EXPECT_FALSE(calibration.update(imu, true, kDt_s)) << i;
+  }
+  imu.forward_accel_integral_m_s += 0.1 * kDt_s;
+  imu.right_accel_integral_m_s += 0.2 * kDt_s;
+  ASSERT_TRUE(calibration.update(imu, true, kDt_s));
+  EXPECT_NEAR(calibration.bias().forward_m_s2, 0.1, 1e-12);
+  EXPECT_NEAR(calibration.bias().right_m_s2, 0.2, 1e-12);
+  EXPECT_THROW(AccelCalibration(0.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -101,6 +101,9 @@ struct Guards {
   // How fast the travel-speed estimate the stall guard judges returns from the accelerometer's
   // account to the wheels' (velocity_observer.hpp).
   double stall_observer_time_constant_s = 10.0;
+  // Standstill before the mission in which the accelerometer's bias is measured
+  // (accel_calibration.hpp); 0 measures nothing and trusts the accelerometer as it reads.
+  double accel_calibration_s = 0.2;
 };
 
 struct SpeedModeSettings {

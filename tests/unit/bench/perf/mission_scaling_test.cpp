@@ -25,9 +25,9 @@ TEST(MissionScaling, TwiceTheStepsIsTwiceTheSimulatedTime) {
   const perf::LockstepRate long_run = perf::measure_scenario(longer, 1, 0.0);
   EXPECT_EQ(short_run.failed, 0U) << short_run.first_failure;
   EXPECT_EQ(long_run.failed, 0U) << long_run.first_failure;
-  // Each step lasts 2.5 s to one control period (10 ms); the connect before the mission adds a
-  // few ms to both, so the ratio of 4 holds to 1 %.
-  EXPECT_NEAR(long_run.simulated_s / short_run.simulated_s, 4.0, 0.04);
+  // The connect and the stack's 0.2 s accelerometer calibration add the same to both runs, so
+  // the difference is the six extra steps of 2.5 s, each to one control period (10 ms).
+  EXPECT_NEAR(long_run.simulated_s - short_run.simulated_s, 6 * 2.5, 6 * 0.01);
 }
 
 }  // namespace

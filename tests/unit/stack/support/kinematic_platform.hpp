@@ -63,6 +63,7 @@ class KinematicPlatform : public Platform {
   double pwm_top_speed_rad_s = 5.5;           // wheel speed at 100 % PWM
   bool chassis_blocked = false;               // against a wall: nothing turns
   bool body_held = false;                     // against a wall: the wheels turn and slip
+  AccelBias accel_bias;                       // the accelerometer's zero-g bias, body frame
   Wheels<double> wheel_gain;                  // actual / commanded speed per wheel (1 = healthy)
   std::optional<double> speed_mode_ack_delay_s = 0.05;  // empty: the firmware never acknowledges
   bool link_up = true;
