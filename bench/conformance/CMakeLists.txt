@@ -6,6 +6,7 @@ add_library(hil_bench_conformance STATIC
   src/conformance_mode_checks.cpp
   src/conformance_probe.cpp
   src/conformance_refusal_checks.cpp
+  src/conformance_session_checks.cpp
 )
 add_library(hil::bench_conformance ALIAS hil_bench_conformance)
 hil_bench_part(hil_bench_conformance

@@ -20,6 +20,10 @@ struct Check {
 
 constexpr Check kChecks[] = {
     {"version_refusal_blocks_motors", detail::check_version_refusal, false},
+    {"only_status_before_agreement", detail::check_only_status_before_agreement, false},
+    {"watchdog_500ms_until_a_heartbeat", detail::check_default_watchdog_timeout, false},
+    {"later_hello_revokes_agreement", detail::check_later_hello_revokes, false},
+    {"heartbeat_accepted_before_handshake", detail::check_heartbeat_before_handshake, false},
     {"handshake", detail::check_handshake, false},
     {"nack_unknown_message_id", detail::check_nack_unknown_id, true},
     {"nack_wrong_direction", detail::check_nack_wrong_direction, true},

@@ -26,6 +26,12 @@ Failure check_nack_bad_length(Probe& probe, SuiteState& suite);
 Failure check_nack_out_of_range(Probe& probe, SuiteState& suite);
 Failure check_not_finite(Probe& probe, SuiteState& suite);
 
+// Session rules before the handshake, SPEC section 3 (conformance_session_checks.cpp).
+Failure check_only_status_before_agreement(Probe& probe, SuiteState& suite);
+Failure check_default_watchdog_timeout(Probe& probe, SuiteState& suite);
+Failure check_later_hello_revokes(Probe& probe, SuiteState& suite);
+Failure check_heartbeat_before_handshake(Probe& probe, SuiteState& suite);
+
 // Telemetry and liveness (conformance_link_checks.cpp).
 Failure check_telemetry_rates(Probe& probe, SuiteState& suite);
 Failure check_heartbeat_keeps_link(Probe& probe, SuiteState& suite);

@@ -65,6 +65,12 @@ Failure check_handshake(Probe& probe, SuiteState& suite) {
                                      "status after the handshake")) {
     return f;
   }
+  // Nothing was commanded since the agreement, and before it (or after a revoking Hello) every
+  // motor was held OFF.
+  if (Failure f = expect_mode(probe, suite.motor, proto::MotorMode::Off,
+                              probe.options().reply_timeout_ms, "first telemetry once agreed")) {
+    return f;
+  }
   suite.agreed = true;
   suite.hello_reply = reply;
   probe.keep_alive(true);

@@ -26,9 +26,9 @@ TEST(Conformance, EmulatorPassesEveryCheckOverSerial) {
       run_conformance_in_process(mecanum_plant(), {}, 7, ConformanceOptions{}, out);
   EXPECT_TRUE(result.ok()) << out.str();
   EXPECT_EQ(result.failed, 0) << out.str();
-  EXPECT_EQ(result.passed, 14) << out.str();
+  EXPECT_EQ(result.passed, 18) << out.str();
   EXPECT_NE(out.str().find("PASS telemetry_rates\n"), std::string::npos) << out.str();
-  EXPECT_NE(out.str().find("14 passed, 0 failed\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("18 passed, 0 failed\n"), std::string::npos) << out.str();
 }
 
 TEST(Conformance, EmulatorPassesEveryCheckOverCan) {
@@ -38,7 +38,7 @@ TEST(Conformance, EmulatorPassesEveryCheckOverCan) {
   const ConformanceResult result =
       run_conformance_in_process(mecanum_plant(), firmware, 7, ConformanceOptions{}, out);
   EXPECT_TRUE(result.ok()) << out.str();
-  EXPECT_EQ(result.passed, 14) << out.str();
+  EXPECT_EQ(result.passed, 18) << out.str();
 }
 
 // Runs the suite through a decorator that drops firmware messages matching `drop`.
@@ -101,6 +101,38 @@ TEST(Conformance, CatchesAFirmwareThatIgnoresTheWatchdogTimeout) {
   EXPECT_FALSE(result.ok()) << out;
   EXPECT_NE(out.find("FAIL watchdog_trips_after_silence: "), std::string::npos) << out;
   EXPECT_NE(out.find("PASS heartbeat_keeps_link_alive"), std::string::npos) << out;
+}
+
+// hilemu's old default: 250 ms before the first Heartbeat, where SPEC section 3 says 500 ms.
+TEST(Conformance, CatchesAWatchdogShorterThan500MsBeforeAnyHeartbeat) {
+  emulator::firmware::FirmwareConfig firmware;
+  firmware.watchdog_timeout_ms = 250;
+  std::ostringstream out;
+  const ConformanceResult result =
+      run_conformance_in_process(mecanum_plant(), firmware, 7, ConformanceOptions{}, out);
+  EXPECT_FALSE(result.ok()) << out.str();
+  EXPECT_NE(out.str().find("FAIL watchdog_500ms_until_a_heartbeat: the motor stopped 25"),
+            std::string::npos)
+      << out.str();
+  EXPECT_NE(out.str().find("PASS handshake\n"), std::string::npos) << out.str();
+}
+
+// A firmware that ignores a later Hello of another version: the revoking Hello reaches it with
+// its own version, so it stays agreed and keeps the motor running.
+TEST(Conformance, CatchesAFirmwareThatKeepsTheAgreementAfterAnotherVersion) {
+  int wrong_hellos = 0;
+  ConformanceResult result;
+  const std::string out = run_through_filter(
+      [](std::uint8_t, std::span<const std::uint8_t>, std::size_t) { return false; }, result,
+      [&](std::uint8_t id, std::vector<std::uint8_t>& payload) {
+        if (id == static_cast<std::uint8_t>(proto::MessageId::Hello) &&
+            payload[0] != proto::kProtocolVersion && ++wrong_hellos == 2) {
+          payload[0] = proto::kProtocolVersion;
+        }
+      });
+  EXPECT_FALSE(result.ok()) << out;
+  EXPECT_NE(out.find("FAIL later_hello_revokes_agreement: "), std::string::npos) << out;
+  EXPECT_NE(out.find("PASS version_refusal_blocks_motors\n"), std::string::npos) << out;
 }
 
 }  // namespace
