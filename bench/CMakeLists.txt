@@ -31,4 +31,5 @@ add_subdirectory(conformance)    # hil::bench_conformance: the protocol conforma
 add_subdirectory(scenario)       # hil::bench_scenario: scenario files, runner, expectations
 add_subdirectory(report)         # hil::bench_report: console, HTML, SVG, JUnit
 add_subdirectory(perf)           # hil::bench_perf: the figures of `hilbench perf`
+add_subdirectory(job)            # hil::bench_job: one run with its trace, hash, page, summary
 add_subdirectory(app)            # hilbench

@@ -10,7 +10,7 @@ add_executable(hilbench
   src/replay_command.cpp
   src/perf_command.cpp
   src/perf_report.cpp)
-target_link_libraries(hilbench PRIVATE hil::bench_perf hil::bench_report hil::bench_conformance
+target_link_libraries(hilbench PRIVATE hil::bench_job hil::bench_perf hil::bench_report hil::bench_conformance
   hil::bench_scenario hil::bench_session hil::bench_hilemu_client hil::bench_trace
   hil::protocol_text hil::emulator hil::transport hil::cli CLI11::CLI11 nlohmann_json::nlohmann_json)
 hil_target_options(hilbench)

@@ -81,14 +81,21 @@ std::string with_unit(const YAML::Node& value, std::string_view unit) {
 
 }  // namespace
 
-Fields Fields::parse(std::string_view text, const std::string& source, const FileKind& kind) {
-  const YAML::Node root = detail::parse_document(text, source);
+Fields Fields::root(const YAML::Node& root, const std::string& source, const FileKind& kind) {
   if (!root.IsMap()) {
     throw FileError(source + ": a " + std::string(kind.noun) +
                     " is a YAML mapping of 'key: value' lines; see " + std::string(kind.reference));
   }
   auto file = std::make_shared<File>(File{source, kind, {}});
   return Fields(std::move(file), root, "", "", detail::position_of(root));
+}
+
+Fields Fields::parse(std::string_view text, const std::string& source, const FileKind& kind) {
+  return root(detail::parse_document(text, source), source, kind);
+}
+
+Fields Fields::from_value(const Value& value, const std::string& source, const FileKind& kind) {
+  return root(detail::to_node(value), source, kind);
 }
 
 Fields Fields::load(const std::string& path, const FileKind& kind) {

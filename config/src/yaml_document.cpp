@@ -19,6 +19,27 @@ YAML::Node parse_document(std::string_view text, const std::string& source) {
   }
 }
 
+YAML::Node to_node(const Value& value) {
+  struct Convert {
+    YAML::Node operator()(std::monostate) const { return YAML::Node(YAML::NodeType::Null); }
+    YAML::Node operator()(bool flag) const { return YAML::Node(flag); }
+    YAML::Node operator()(std::int64_t number) const { return YAML::Node(number); }
+    YAML::Node operator()(double number) const { return YAML::Node(number); }
+    YAML::Node operator()(const std::string& text) const { return YAML::Node(text); }
+    YAML::Node operator()(const Value::List& list) const {
+      YAML::Node node(YAML::NodeType::Sequence);
+      for (const Value& item : list) node.push_back(to_node(item));
+      return node;
+    }
+    YAML::Node operator()(const Value::Map& map) const {
+      YAML::Node node(YAML::NodeType::Map);
+      for (const auto& [key, item] : map) node[key] = to_node(item);
+      return node;
+    }
+  };
+  return std::visit(Convert{}, value.data);
+}
+
 std::string read_file(const std::string& path, std::string_view noun) {
   std::error_code ignored;  // a path that cannot be looked up is reported by the open below
   if (std::filesystem::is_directory(path, ignored)) {

@@ -72,6 +72,8 @@ Runner::Runner(Platform& platform, RobotConfig config)
   });
 }
 
+void Runner::abort(std::string message) { abort_message_ = std::move(message); }
+
 void Runner::start(const Step& mission) {
   odometry_.reset(platform_.imu().heading_rad);
   observer_.reset(state_.measured, platform_.imu());
@@ -83,6 +85,7 @@ void Runner::start(const Step& mission) {
   state_.active_step.clear();
   mission_ = mission;
   mission_started_ = false;
+  abort_message_.reset();
   PreflightState preflight{config_.geometry.drivetrain, platform_.speed_mode_active()};
   if (std::optional<std::string> rejection = mission_->node().preflight(preflight)) {
     StepResult result;
@@ -206,7 +209,11 @@ void Runner::run_mission(const TickFeedback& feedback) {
     mission_started_ = true;
   }
   std::optional<StepResult> result;
-  if (!state_.link_healthy) {
+  if (abort_message_) {
+    root.cancel(context, TerminationReason::cancelled, *abort_message_);
+    result = context.finished().empty() ? std::nullopt
+                                        : std::optional<StepResult>(context.finished().back());
+  } else if (!state_.link_healthy) {
     root.cancel(context, TerminationReason::link_lost,
                 "link to the firmware lost at t=" + std::to_string(feedback.now_s) +
                     " s; motors coasted. Check the cable/transport and the firmware watchdog");
@@ -237,7 +244,10 @@ void Runner::actuate(const TickFeedback& feedback) {
   for_each_wheel(adapters_, [&](auto wheel, const MotorAdapter& adapter) {
     MotorState& motor = at(state_.motors, wheel);
     motor.target_rad_s = at(targets, wheel);
-    if (!state_.link_healthy) {
+    if (abort_message_) {
+      // Braking stops a robot sooner than letting it coast, which the user asked for.
+      motor.command = MotorCommand::brake();
+    } else if (!state_.link_healthy) {
       motor.command = MotorCommand::coast();
     } else if (feedback.speed_mode_active) {
       motor.command = adapter.pwm_command(at(pwm, wheel));

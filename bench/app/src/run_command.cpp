@@ -7,7 +7,6 @@
 #include "run_command.hpp"
 
 #include <atomic>
-#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -21,15 +20,12 @@
 #include "hil/cli/shared_options.hpp"
 #include "hil/cli/whole_number.hpp"
 #include "link_option.hpp"
+#include "hil/bench/job/job.hpp"
 #include "hil/bench/report/console.hpp"
 #include "hil/bench/report/html.hpp"
 #include "hil/bench/report/junit.hpp"
-#include "hil/bench/trace/candump_codec.hpp"
-#include "hil/bench/scenario/runner.hpp"
 #include "hil/bench/scenario/scenario_file.hpp"
 #include "hil/bench/scenario/suite.hpp"
-#include "hil/bench/trace/trace_files.hpp"
-#include "hil/bench/trace/wire_pcapng.hpp"
 #include "hil/transport/link_spec.hpp"
 
 namespace hil::bench::app {
@@ -68,23 +64,6 @@ int usage_error(const std::string& what) {
   return kExitBadInput;
 }
 
-// Why runs on `link` cannot go in parallel, or nothing. In process and over spawned ptys every
-// run has its own emulator; one device or bus serves one run at a time.
-std::optional<std::string> parallel_error(const hil::transport::LinkSpec& link) {
-  if (std::holds_alternative<hil::transport::InprocLink>(link) ||
-      std::holds_alternative<hil::transport::PtySpawnLink>(link)) {
-    return std::nullopt;
-  }
-  const std::string text = hil::transport::to_string(link);
-  if (std::holds_alternative<hil::transport::CanLink>(link)) {
-    return "-j above 1 with --link " + text +
-           ": every spawned hilemu is board node 1 on the same bus, so parallel runs would "
-           "drive each other's robots; use -j 1 (or --link pty for parallel runs)";
-  }
-  return "-j above 1 with --link " + text +
-         ": one device serves one run at a time; use -j 1 (or --link pty for parallel runs)";
-}
-
 std::optional<std::vector<sc::Scenario>> load_all(const std::vector<sc::SuiteEntry>& entries) {
   std::vector<sc::Scenario> scenarios;
   bool ok = true;
@@ -100,49 +79,16 @@ std::optional<std::vector<sc::Scenario>> load_all(const std::vector<sc::SuiteEnt
   return scenarios;
 }
 
-// Writes what the options ask for; an error text when a file could not be written.
-std::string write_outputs(const RunCommandOptions& options, report::RunRecord& record,
-                          report::RunSummary& summary) {
-  const trace::CandumpCodec codec = trace::candump_codec();
-  if (!options.trace_dir.empty()) {
-    std::string page = report::run_page_path(record.trace.header, record.several_seeds);
-    page.resize(page.size() - std::string_view(".html").size());
-    auto written = trace::write_trace_directory_with_capture(std::filesystem::path(options.trace_dir) / page,
-                                                             record.trace, codec);
-    if (!written.ok()) return written.error().message;
-    record.trace_hash = written.value();
-  } else if (auto hash = trace::trace_hash(record.trace, codec); hash.ok()) {
-    record.trace_hash = hash.value();
-  }
-  if (!options.pcap.empty()) {
-    if (auto captured = trace::write_wire_pcapng(options.pcap, record.trace); !captured.ok()) {
-      return captured.error().message;
-    }
-  }
-  if (!options.report_dir.empty()) {
-    auto page = report::write_run_page(options.report_dir, record);
-    if (!page.ok()) return page.error().message;
-    summary = page.value();
-  }
-  return {};
-}
-
 JobOutcome run_job(const RunCommandOptions& options, const Job& job, bool several_seeds) {
-  const auto started = std::chrono::steady_clock::now();
-  sc::RunOptions run_options;
-  run_options.seed = job.seed;
-  run_options.link = options.link;
-  sc::RunResult result = sc::run_scenario(*job.scenario, run_options);
-  if (!result.ok()) return {std::nullopt, result.error().message};
-  report::RunRecord record;
-  record.trace = std::move(result.trace());
-  record.several_seeds = several_seeds;
-  record.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  report::RunSummary summary = report::summarize(record);
-  std::string error = write_outputs(options, record, summary);
-  summary.wall_time_s = record.wall_time_s;
-  return {std::move(summary), std::move(error)};
+  hil::bench::job::JobOptions job_options;
+  job_options.run.seed = job.seed;
+  job_options.run.link = options.link;
+  job_options.trace_dir = options.trace_dir;
+  job_options.report_dir = options.report_dir;
+  job_options.pcap = options.pcap;
+  job_options.several_seeds = several_seeds;
+  hil::bench::job::JobOutcome outcome = hil::bench::job::run_job(*job.scenario, job_options);
+  return {std::move(outcome.summary), std::move(outcome.error)};
 }
 
 int run_all(const RunCommandOptions& options) {
@@ -154,7 +100,10 @@ int run_all(const RunCommandOptions& options) {
                        std::to_string(kLastSeed) + "; give a lower --seed or fewer --seeds");
   }
   if (options.link && options.jobs > 1) {
-    if (auto problem = parallel_error(*options.link)) return usage_error(*problem);
+    if (auto obstacle = hil::bench::job::parallel_obstacle(*options.link)) {
+      return usage_error("-j above 1 with --link " + hil::transport::to_string(*options.link) +
+                         ": " + *obstacle + "; use -j 1 (or --link pty for parallel runs)");
+    }
   }
   const sc::SuiteListing listing = sc::discover_scenarios(options.paths);
   if (!listing.error.empty()) return usage_error(listing.error);

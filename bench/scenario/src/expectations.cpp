@@ -77,8 +77,7 @@ void check_step(const Scenario& scenario, std::size_t index, const StepObservati
     out.push_back(*problem);
   }
   const std::vector<std::string> names = wheel_names(scenario.plant.chassis.kind);
-  const std::vector<WheelDirection> wheels = classify_wheels(observed.wheel_rotation_rad, kWheelFloorRad);
-  const std::vector<CommandSign> commands = classify_commands(observed.command_integral, kCommandFloor);
+  const auto [wheels, commands] = step_patterns(observed);
   const std::vector<std::string> wheel_problems = explain_wheels(expect.wheels, wheels, names);
   const std::vector<std::string> command_problems = explain_commands(expect.command_signs, commands);
   // A wheel turning against its own command names the reversed motor; the command pattern then
@@ -187,6 +186,11 @@ void check_run(const Scenario& scenario, const RunObservation& run, std::vector<
 }
 
 }  // namespace
+
+StepPatterns step_patterns(const StepObservation& observed) {
+  return {classify_wheels(observed.wheel_rotation_rad, kWheelFloorRad),
+          classify_commands(observed.command_integral, kCommandFloor)};
+}
 
 std::vector<std::string> check_expectations(const Scenario& scenario, const RunObservation& run,
                                             std::vector<std::vector<std::string>>& step_failures) {

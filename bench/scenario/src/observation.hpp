@@ -43,6 +43,14 @@ struct RunObservation {
   std::uint8_t firmware_flags_seen = 0;
 };
 
+// How the wheels turned (ground truth) and the ports were commanded over a step, by the rules
+// the wheels and commands expectations judge them.
+struct StepPatterns {
+  std::vector<WheelDirection> wheels;  // per plant wheel
+  std::vector<CommandSign> commands;   // per port
+};
+[[nodiscard]] StepPatterns step_patterns(const StepObservation& observed);
+
 // Every failed expectation, in the order checked; per-step failures also go to step_failures
 // (indexed like the mission).
 [[nodiscard]] std::vector<std::string> check_expectations(

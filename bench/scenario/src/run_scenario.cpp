@@ -1,4 +1,5 @@
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "firmware_flags.hpp"
@@ -12,6 +13,7 @@
 #include "hil/stack/dsl.hpp"
 #include "hil/stack/frames.hpp"
 #include "hil/bench/faults/inproc_link_faults.hpp"
+#include "hil/protocol/messages.hpp"
 #include "link_recovery.hpp"
 #include "observation.hpp"
 #include "parse.hpp"
@@ -21,6 +23,12 @@ namespace hil::bench::scenario {
 namespace {
 
 using detail::RunObservation;
+
+// How long a stopped run waits for the firmware to report every motor braked: a few telemetry
+// periods (5 ms) and control ticks (10 ms) on a loaded machine, far below a human's patience.
+constexpr std::uint64_t kStopConfirmUs = 500'000;
+constexpr const char* kStoppedMessage =
+    "the run was stopped (Ctrl-C): the running step was cancelled and every motor braked";
 
 stack::Step mission_of(const Scenario& scenario) {
   std::vector<stack::Step> steps;
@@ -108,9 +116,27 @@ trace::StepResult step_record(const MissionStep& step, const detail::StepObserva
   return out;
 }
 
-trace::Trace assemble(const Scenario& scenario, std::uint64_t seed, detail::Recorder& recorder,
-                      std::vector<trace::FaultEvent> faults, std::uint8_t final_flags,
-                      const detail::LinkRecovery& recovery, session::RunSession& session) {
+RunFacts facts_of(const RunObservation& run, const session::RunSession& session) {
+  RunFacts facts;
+  facts.connected = run.connected;
+  facts.has_truth = run.has_truth;
+  facts.mission = run.mission;
+  facts.duration_us = run.duration_us;
+  facts.final_truth = run.final_relative;
+  const stack::Pose2d& odometry = session.runner().state().pose_world;
+  facts.final_odometry = {odometry.x_m, odometry.y_m, odometry.heading_rad};
+  for (const detail::StepObservation& observed : run.steps) {
+    detail::StepPatterns patterns = detail::step_patterns(observed);
+    if (!run.has_truth) patterns.wheels.clear();
+    facts.steps.push_back({observed.started, observed.result, std::move(patterns.wheels),
+                           std::move(patterns.commands)});
+  }
+  return facts;
+}
+
+RunRecordings assemble(const Scenario& scenario, std::uint64_t seed, detail::Recorder& recorder,
+                       std::vector<trace::FaultEvent> faults, std::uint8_t final_flags,
+                       const detail::LinkRecovery& recovery, session::RunSession& session) {
   RunObservation run = recorder.observation();
   run.firmware_flags_seen |= recovery.firmware_flags;
   trace::Trace trace;
@@ -134,7 +160,28 @@ trace::Trace assemble(const Scenario& scenario, std::uint64_t seed, detail::Reco
   trace.link = run.link;
   trace.firmware.flags = final_flags;
   trace.firmware.names = detail::firmware_flag_names(final_flags);
-  return trace;
+  return {std::move(trace), facts_of(run, session)};
+}
+
+bool every_motor_braked(session::RunSession& session) {
+  const auto& telemetry = session.platform().telemetry();
+  bool all = session.platform().reported_by_every(session.runner().state().motors);
+  stack::for_each_wheel(session.runner().state().motors, [&](auto, const stack::MotorState& motor) {
+    all = all && telemetry.motors[motor.port].mode == protocol::MotorMode::Brake;
+  });
+  return all;
+}
+
+// The user stopped the run: the running step ends cancelled and every motor brakes, and the run
+// goes on until the firmware reports each of them braked (or kStopConfirmUs passed), so the
+// robot stands still before the caller hears of the stop.
+void stop_every_motor(session::RunSession& session, detail::Recorder& recorder) {
+  session.abort(kStoppedMessage);
+  const std::uint64_t deadline_us = session.now_us() + kStopConfirmUs;
+  do {
+    session.tick();
+    recorder.after_tick();
+  } while (!every_motor_braked(session) && session.now_us() < deadline_us);
 }
 
 // A link without a way to the plant (a board or a hilemu the bench did not spawn) cannot play
@@ -162,7 +209,7 @@ std::optional<std::string> plant_faults_without_plant(const Scenario& scenario,
 // file's own map. (The loaded scenario keeps the map, not its file.)
 transport::Result<std::unique_ptr<session::RunSession>> open_session(
     const Scenario& scenario, const transport::LinkSpec& link,
-    const session::InprocSessionConfig& config) {
+    const session::InprocSessionConfig& config, const std::filesystem::path& hilemu) {
   if (std::holds_alternative<transport::InprocLink>(link)) {
     return std::unique_ptr<session::RunSession>(std::make_unique<session::InprocRunSession>(config));
   }
@@ -171,6 +218,7 @@ transport::Result<std::unique_ptr<session::RunSession>> open_session(
   request.emulator = config;
   request.plant_file = scenario.plant.source;
   request.map_file = scenario.map_file;
+  request.hilemu = hilemu;
   auto opened = session::open_realtime_session(request);
   if (!opened) return opened.error();
   return std::unique_ptr<session::RunSession>(std::move(opened).value());
@@ -190,7 +238,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const transport::LinkSpec link = options.link.value_or(scenario.link);
   std::unique_ptr<session::RunSession> session;
   try {
-    auto opened = open_session(scenario, link, config);
+    auto opened = open_session(scenario, link, config, options.hilemu);
     if (!opened) return RunError{scenario.file + ": " + opened.error().message};
     session = std::move(opened).value();
   } catch (const std::invalid_argument& e) {
@@ -211,7 +259,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
     trace::Trace trace;
     trace.header = header_of(scenario, seed, recorder.ports(), *session);
     trace.verdict.failures = detail::check_expectations(scenario, failed, unused);
-    return trace;
+    return RunRecordings{std::move(trace), facts_of(failed, *session)};
   }
   std::unique_ptr<faults::FaultApplier> applier = session->fault_applier(scenario.noise_scale);
   if (!applier) {
@@ -228,23 +276,30 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   recorder.mission_started();
   const auto max_us = static_cast<std::uint64_t>(std::llround(scenario.max_duration_s * 1e6));
   const auto play_faults = [&](std::uint64_t t_us) { intervals.add(engine->advance_to(t_us)); };
+  const auto stop_requested = [&] { return options.stop_requested && options.stop_requested(); };
+  bool stopped = false;
   while (session->runner().state().run == stack::RunState::running &&
          recorder.mission_time_us() < max_us) {
+    stopped = stop_requested();
+    if (stopped) break;
     play_faults(recorder.mission_time_us());
     session->tick();
     recorder.after_tick();
   }
+  if (stopped) stop_every_motor(*session, recorder);
   const bool timed_out = session->runner().state().run == stack::RunState::running;
   recorder.finish(timed_out);
   const detail::LinkRecovery recovery =
-      detail::link_was_lost(recorder.observation())
+      !stopped && detail::link_was_lost(recorder.observation())
           ? detail::await_link_recovery(
                 *session, [&] { return recorder.mission_time_us(); }, play_faults, max_us)
           : detail::LinkRecovery{};
   intervals.add(engine->finish(recorder.mission_time_us()));
   const auto& status = session->platform().telemetry().status;
-  return assemble(scenario, seed, recorder, intervals.take(), status ? status->flags : 0, recovery,
-                  *session);
+  RunRecordings run = assemble(scenario, seed, recorder, intervals.take(),
+                               status ? status->flags : 0, recovery, *session);
+  run.facts.interrupted = stopped;
+  return run;
 }
 
 }  // namespace hil::bench::scenario

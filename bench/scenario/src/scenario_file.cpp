@@ -90,7 +90,8 @@ transport::LinkSpec parse_link(Fields& root) {
   return *spec;
 }
 
-Scenario parse_root(Fields& root, const std::string& base_dir, const std::string& name) {
+// Everything but the mission and the expectations: what a mission runs against.
+Scenario parse_setup(Fields& root, const std::string& base_dir, const std::string& name) {
   const std::int64_t format = root.integer("format", 0, 1000);
   if (format != kScenarioFileFormat) {
     root.fail("format", "this hilbench reads scenario format " +
@@ -127,6 +128,11 @@ Scenario parse_root(Fields& root, const std::string& base_dir, const std::string
     root.fail("sample_period", "is below one microsecond; give e.g. 20 ms");
   }
   scenario.faults = detail::parse_faults(root);
+  return scenario;
+}
+
+Scenario parse_root(Fields& root, const std::string& base_dir, const std::string& name) {
+  Scenario scenario = parse_setup(root, base_dir, name);
   scenario.mission = detail::parse_mission(root, scenario);
   scenario.expect = detail::parse_expectations(root);
   root.finish();
@@ -139,6 +145,24 @@ ScenarioFile parse_scenario_text(std::string_view yaml_text, const std::string& 
                                  const std::string& base_dir, const std::string& name) {
   Fields root = Fields::parse(yaml_text, source_name, kScenarioFile);
   ScenarioFile out{parse_root(root, base_dir, name), {}};
+  out.accepted_keys = root.accepted_keys();
+  return out;
+}
+
+ScenarioFile load_code_scenario(const config::Value& document, const std::string& source_name,
+                                const std::string& base_dir, const std::string& name,
+                                std::vector<CodeStep> mission) {
+  Fields root = Fields::from_value(document, source_name, kScenarioFile);
+  ScenarioFile out{parse_setup(root, base_dir, name), {}};
+  Scenario& scenario = out.scenario;
+  for (CodeStep& step : mission) {
+    Fields expect = Fields::from_value(step.expect, step.expect_source, kScenarioFile);
+    StepExpectation expected = detail::parse_step_expectation(expect, scenario);
+    expect.finish();
+    scenario.mission.push_back({std::move(step.step), std::move(step.kind), std::move(expected), step.line});
+  }
+  scenario.expect = detail::parse_expectations(root);
+  root.finish();
   out.accepted_keys = root.accepted_keys();
   return out;
 }

@@ -161,5 +161,30 @@ TEST(Fields, FilesThatCannotBeReadSaySo) {
                                             ": is a directory, not a test file; name the file itself");
 }
 
+TEST(Fields, DocumentsBuiltInCodeReadAsFilesWithoutLines) {
+  const Value document{Value::Map{
+      {"chassis", Value{Value::Map{{"wheel_radius", Value{std::string("37.5 mm")}},
+                                   {"wheels", Value{std::int64_t{4}}}}}},
+      {"gains", Value{Value::List{Value{Value::List{Value{0.5}, Value{2.0}}}}}},
+      {"enabled", Value{true}},
+      {"comment", Value{}}}};
+  Fields root = Fields::from_value(document, "Bench() at mission.py:3", kKind);
+  Fields chassis = root.child("chassis");
+  EXPECT_EQ(chassis.quantity("wheel_radius", "m", Range::positive), 0.0375);
+  EXPECT_EQ(chassis.integer("wheels", 2, 4), 4);
+  EXPECT_EQ(root.number_rows("gains"), (std::vector<std::vector<double>>{{0.5, 2.0}}));
+  EXPECT_TRUE(root.boolean("enabled"));
+  EXPECT_TRUE(root.has("comment"));
+  // The messages are a file's, at the source name instead of file:line:column.
+  try {
+    (void)chassis.quantity("wheels", "m", Range::positive);
+    ADD_FAILURE() << "a count read as a length";
+  } catch (const FileError& error) {
+    EXPECT_STREQ(error.what(), "Bench() at mission.py:3: chassis.wheels: '4' has no unit; write "
+                               "e.g. '1.5 m' (units: m, cm, mm)");
+  }
+  EXPECT_THROW((void)Fields::from_value(Value{std::string("30 cm")}, "code", kKind), FileError);
+}
+
 }  // namespace
 }  // namespace hil::config

@@ -277,6 +277,28 @@ TEST(Steps, LinkLossEndsTheMissionAndCoastsTheMotors) {
   }
 }
 
+TEST(Steps, AbortEndsTheMissionCancelledAndBrakesEveryMotor) {
+  MissionFixture f(mecanum_robot());
+  f.runner.start(seq({drive_forward({.cm = 50}), turn_left({.degrees = 90})}));
+  for (int i = 0; i < 30; ++i) {
+    f.platform.advance(kTick);
+    (void)f.runner.tick();
+  }
+  f.runner.abort("stopped by the user");
+  f.platform.advance(kTick);
+  EXPECT_EQ(f.runner.tick(), RunState::failed);
+  const std::vector<StepResult>& all = f.runner.state().finished_steps;
+  ASSERT_EQ(all.size(), 2U);
+  EXPECT_EQ(all[0].reason, TerminationReason::cancelled);
+  EXPECT_EQ(all[1].message, "stopped by the user");
+  // The brake holds on the ticks after, where a finished mission would command zero speed.
+  f.platform.advance(kTick);
+  (void)f.runner.tick();
+  for (const MecanumWheel wheel : WheelsOf<MecanumWheel>::kAll) {
+    EXPECT_EQ(f.platform.last_command(wheel), MotorCommand::brake()) << to_string(wheel);
+  }
+}
+
 TEST(Steps, MotionStepsNeedAGoalOrACondition) {
   EXPECT_THROW((void)drive_forward({}), std::invalid_argument);
   EXPECT_THROW((void)turn_left({.degrees = -10}), std::invalid_argument);

@@ -11,6 +11,7 @@
 //   - a key of the old form, whose name carried the unit (`wheel_radius_m: 0.0375`), is refused
 //     with its replacement line (`write 'wheel_radius: 0.0375 m'`).
 // Values that carry a unit are read by hil/config/quantity.hpp's parser. yaml-cpp stays inside.
+// A document built in code (hil/config/value.hpp) is read the same way.
 #include <cstdint>
 #include <initializer_list>
 #include <memory>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "hil/config/file_error.hpp"
+#include "hil/config/value.hpp"
 
 namespace YAML {
 class Node;
@@ -69,6 +71,10 @@ class Fields {
   [[nodiscard]] static Fields parse(std::string_view text, const std::string& source,
                                     const FileKind& kind);
   [[nodiscard]] static Fields load(const std::string& path, const FileKind& kind);
+  // The root mapping of a document built in code (hil/config/value.hpp); `source` names it in
+  // messages. A root that is not a mapping is a FileError.
+  [[nodiscard]] static Fields from_value(const Value& root, const std::string& source,
+                                         const FileKind& kind);
 
   [[nodiscard]] bool has(const std::string& key) const;
   // The keys of this mapping as written, in file order.
@@ -149,6 +155,8 @@ class Fields {
 
  private:
   struct File;
+  [[nodiscard]] static Fields root(const YAML::Node& root, const std::string& source,
+                                   const FileKind& kind);
   Fields(std::shared_ptr<File> file, const YAML::Node& node, std::string path,
          std::string doc_path, Position position);
   [[nodiscard]] Fields nested(const std::string& key, std::string doc_path);

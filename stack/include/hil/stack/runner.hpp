@@ -72,6 +72,9 @@ class Runner {
   // still for it within kCalibrationPatienceS fails the run with reason `rejected`.
   void start(const Step& mission);
   RunState tick();
+  // Ends the mission from outside (a user stopping the run): on the next tick the running step
+  // ends `cancelled` with `message`, and from then on every motor is commanded to brake.
+  void abort(std::string message);
 
   [[nodiscard]] const StackState& state() const { return state_; }
   [[nodiscard]] const RobotConfig& config() const { return config_; }
@@ -94,6 +97,7 @@ class Runner {
   double calibrating_s_ = 0.0;
   std::optional<Step> mission_;
   bool mission_started_ = false;
+  std::optional<std::string> abort_message_;
   std::optional<std::uint64_t> last_tick_us_;
   StackState state_;
 };

@@ -50,6 +50,30 @@ TEST(ScenarioRunner, MecanumForwardPassesAndRecordsATrace) {
   EXPECT_EQ(trace.link.link_losses, 0U);
 }
 
+TEST(ScenarioRunner, AStopRequestCancelsTheStepAndBrakesEveryMotorBeforeItReturns) {
+  RunOptions options;
+  int asked = 0;
+  // 100 control ticks (1 s) into the 3.6 s drive, as a Ctrl-C would come mid-motion.
+  options.stop_requested = [&asked] { return ++asked > 100; };
+  const RunResult result = run_scenario(bundled("wheel_order/mecanum_forward"), options);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const RunFacts& facts = result.facts();
+  EXPECT_TRUE(facts.interrupted);
+  ASSERT_TRUE(facts.mission.has_value());
+  EXPECT_EQ(facts.mission->reason, stack::TerminationReason::cancelled);
+  ASSERT_EQ(facts.steps.size(), 1U);
+  ASSERT_TRUE(facts.steps[0].result.has_value());
+  EXPECT_EQ(facts.steps[0].result->reason, stack::TerminationReason::cancelled);
+  // The run returned only once the firmware reported every port braked: the last sample's
+  // commands are brakes, not the drive's velocity commands.
+  const trace::Trace& trace = result.trace();
+  ASSERT_FALSE(trace.samples.empty());
+  for (const trace::PortSample& port : trace.samples.back().ports) {
+    EXPECT_EQ(port.mode, trace::PortMode::kBrake);
+  }
+  EXPECT_LT(facts.duration_us, 1'600'000U);
+}
+
 TEST(ScenarioRunner, SameSeedGivesTheSameTraceAndAnotherSeedDoesNot) {
   const Scenario scenario = bundled("wheel_order/mecanum_strafe_right");
   const RunResult first = run_scenario(scenario, RunOptions{7, std::nullopt});

@@ -11,6 +11,7 @@
 
 #include "hil/bench/scenario/scenario.hpp"
 #include "hil/config/file_error.hpp"
+#include "hil/config/value.hpp"
 
 namespace hil::bench::scenario {
 
@@ -33,5 +34,24 @@ struct ScenarioFile {
                                                const std::string& source_name,
                                                const std::string& base_dir,
                                                const std::string& name);
+
+// A mission step built in code (the Python package) instead of read from `mission:`.
+struct CodeStep {
+  stack::Step step;
+  std::string kind;        // the DSL function that built it, e.g. drive_forward
+  int line = 0;            // where the code built it, for messages
+  // Its expectations, a mapping with the keys of `mission[].expect`; empty: none.
+  config::Value expect{config::Value::Map{}};
+  std::string expect_source;  // names `expect` in messages, e.g. "expect_step(1)"
+};
+
+// A scenario whose mission comes from code: `document` has the keys of a scenario file except
+// `mission`, read by the same readers with the same rules and messages; they start with
+// `source_name` (a step's with its `expect_source`) and carry no line. An empty `mission` loads
+// and checks the setup alone.
+[[nodiscard]] ScenarioFile load_code_scenario(const config::Value& document,
+                                              const std::string& source_name,
+                                              const std::string& base_dir, const std::string& name,
+                                              std::vector<CodeStep> mission);
 
 }  // namespace hil::bench::scenario

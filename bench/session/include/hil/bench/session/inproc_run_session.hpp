@@ -15,6 +15,7 @@ class InprocRunSession final : public RunSession {
   ConnectResult connect() override { return session_.connect(); }
   void start(const stack::Step& mission) override { session_.start(mission); }
   stack::RunState tick() override { return session_.tick(); }
+  void abort(std::string message) override { session_.abort(std::move(message)); }
 
   [[nodiscard]] std::uint64_t now_us() const override { return session_.emulator().now_us(); }
   [[nodiscard]] const stack::Runner& runner() const override { return session_.runner(); }

@@ -73,6 +73,8 @@ class InprocSession {
   void start(const stack::Step& mission);
   // One control period: emulator, platform pump, stack tick, then the hook.
   stack::RunState tick();
+  // stack::Runner::abort on this session's runner.
+  void abort(std::string message) { runner_->abort(std::move(message)); }
   // start(), then ticks until the mission ends or max_duration_s of simulated time passed.
   stack::RunState run(const stack::Step& mission, double max_duration_s);
 

@@ -44,6 +44,7 @@ class RealtimeSession final : public RunSession {
   ConnectResult connect() override;
   void start(const stack::Step& mission) override;
   stack::RunState tick() override;
+  void abort(std::string message) override { runner_->abort(std::move(message)); }
 
   [[nodiscard]] std::uint64_t now_us() const override { return clock_->now_us(); }
   [[nodiscard]] const stack::Runner& runner() const override { return *runner_; }

@@ -31,6 +31,9 @@ class RunSession {
   virtual void start(const stack::Step& mission) = 0;
   // One control period: the link, the platform pump, then the stack's tick.
   virtual stack::RunState tick() = 0;
+  // Ends the mission from outside (stack::Runner::abort): the next tick cancels the running
+  // step with `message` and brakes every motor, and every tick after keeps braking.
+  virtual void abort(std::string message) = 0;
 
   // The session's clock: simulated in process, steady in real time.
   [[nodiscard]] virtual std::uint64_t now_us() const = 0;
