@@ -12,6 +12,14 @@ option(HIL_BUILD_HOST "Build the host layers (stack, emulator, bench) and their 
 option(HIL_BUILD_TESTS "Build the test suite" ${HIL_BUILD_HOST})
 option(HIL_BUILD_BENCHMARKS "Build the Google Benchmark targets (not part of the test run)" ${HIL_BUILD_HOST})
 set(HIL_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+# The Python package (python/). A sanitized extension cannot load into an uninstrumented Python,
+# so sanitizer builds leave it out.
+if(HIL_SANITIZE)
+  set(hil_python_default OFF)
+else()
+  set(hil_python_default ${HIL_BUILD_HOST})
+endif()
+option(HIL_BUILD_PYTHON "Build the Python package hilbench (pybind11)" ${hil_python_default})
 
 include(cmake/HilTargetOptions.cmake)
 include(cmake/HilCompilerCache.cmake)
@@ -36,6 +44,9 @@ if(HIL_BUILD_HOST)
   # path in every build tree: build/release/bin/hilbench and build/release/bin/hilemu. hilbench
   # finds the hilemu it spawns next to itself, in both.
   set_target_properties(hilbench hilemu PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  if(HIL_BUILD_PYTHON)
+    add_subdirectory(python)
+  endif()
 elseif(CMAKE_CROSSCOMPILING)
   # The firmware images: the core from its own CMakeLists (one list of core sources for hilemu
   # and the chip), and the STM32 port around it.
@@ -50,4 +61,23 @@ endif()
 
 if(HIL_BUILD_HOST)
   include(cmake/HilInstall.cmake)
+endif()
+
+# The Python extension links the static libraries into a shared object, so every static library
+# is built position independent (executables keep the compiler's default).
+function(hil_static_libraries_position_independent directory)
+  get_property(targets DIRECTORY ${directory} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "STATIC_LIBRARY")
+      set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    endif()
+  endforeach()
+  get_property(subdirectories DIRECTORY ${directory} PROPERTY SUBDIRECTORIES)
+  foreach(subdirectory IN LISTS subdirectories)
+    hil_static_libraries_position_independent(${subdirectory})
+  endforeach()
+endfunction()
+if(HIL_BUILD_PYTHON)
+  hil_static_libraries_position_independent(${PROJECT_SOURCE_DIR})
 endif()

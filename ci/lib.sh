@@ -14,6 +14,7 @@ HIL_PACKAGES=(
   clang-14 libclang-rt-14-dev
   user-mode-linux kmod iproute2 can-utils python3-can socat procps util-linux
   chromium libxml2-utils zlib1g-dev python3 tshark
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pytest-xdist
 )
 
 hil_log() { printf '[%s] %s\n' "$(date +%H:%M:%S)" "$*"; }

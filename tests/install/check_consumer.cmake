@@ -28,3 +28,21 @@ run_step("run consumer" ${WORK_DIR}/build/consumer)
 foreach(app hilbench hilemu)
   run_step("installed ${app} --help" ${prefix}/bin/${app} --help)
 endforeach()
+# The Python package from the fresh prefix alone: it imports from the prefix's site-packages (not
+# from the build tree), builds a mission step, and its metadata there gives pytest the plugin.
+if(PYTHON_EXECUTABLE)
+  file(GLOB site_packages ${prefix}/lib/python3*/site-packages)
+  run_step("installed hilbench package" ${CMAKE_COMMAND} -E env PYTHONPATH=${site_packages}
+    PYTHONNOUSERSITE=1 ${PYTHON_EXECUTABLE} -c [=[
+import hilbench, sys
+from importlib.metadata import entry_points
+from pathlib import Path
+assert hilbench.__file__.startswith(sys.argv[1]), hilbench.__file__
+site = Path(hilbench.__file__).parents[1]
+plugin = [Path(ep.dist.locate_file("")) for ep in entry_points(group="pytest11")
+          if ep.name == "hilbench.pytest_plugin"]
+assert plugin == [site], plugin
+step = hilbench.drive_forward(cm=10)
+print(hilbench.__file__, step.name)
+]=] ${prefix})
+endif()

@@ -167,6 +167,15 @@ ScenarioFile load_code_scenario(const config::Value& document, const std::string
   return out;
 }
 
+bool is_scenario_file(const std::string& path) {
+  try {
+    const Fields root = Fields::load(path, kScenarioFile);
+    return root.has("format") && root.has("mission");
+  } catch (const config::FileError&) {
+    return false;
+  }
+}
+
 ScenarioFile load_scenario_file(const std::string& path, const std::string& name) {
   Fields root = Fields::load(path, kScenarioFile);
   const std::string base_dir = std::filesystem::path(path).parent_path().string();

@@ -35,6 +35,10 @@ struct ScenarioFile {
                                                const std::string& base_dir,
                                                const std::string& name);
 
+// A YAML mapping with `format` and `mission`, told apart from the robot, plant and map files
+// beside it (what the pytest plugin collects); a file that does not parse is none.
+[[nodiscard]] bool is_scenario_file(const std::string& path);
+
 // A mission step built in code (the Python package) instead of read from `mission:`.
 struct CodeStep {
   stack::Step step;
