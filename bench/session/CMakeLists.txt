@@ -3,6 +3,7 @@
 # factory that opens one for a link spec.
 add_library(hil_bench_session STATIC
   src/clock.cpp
+  src/command_audit.cpp
   src/command_mapping.cpp
   src/emulator_endpoint.cpp
   src/inproc_run_session.cpp

@@ -159,6 +159,7 @@ int run_all(const RunCommandOptions& options) {
     errors = errors || !outcome.error.empty();
   }
   std::printf("\n%s", report::summary_table(summaries).c_str());
+  if (const auto audit = report::audit_totals_line(summaries)) std::printf("%s\n", audit->c_str());
   std::printf("%s\n", report::closing_line(summaries).c_str());
   if (!options.junit.empty()) {
     if (auto written = report::write_junit_file(options.junit, summaries); !written.ok()) {

@@ -92,6 +92,7 @@ Transmission CanChannelState::transmit(std::uint64_t start_us, const hil::protoc
       tx_free_us_ = start_us + bits_to_us(bus_bits);
       return {true, tx_free_us_};
     }
+    s.units_corrupted += bus_bits == 0 ? 1U : 0U;  // the frame's first spoiled attempt
     ++s.can_error_frames;
     bus_bits += *error_bit + 1U + kCanErrorFrameBits;
     tec_ += 8U;

@@ -32,6 +32,7 @@ class ChannelCore {
 
   // Line noise reaches the receiver when it happens, whatever the data in flight does.
   void deliver_garbage(std::uint64_t sent_us, Unit unit) {
+    ++stats_.units_garbage;
     queue_.schedule({sent_us, sent_us, std::move(unit)});
   }
 

@@ -101,8 +101,10 @@ void SerialFaultChannel::push(std::uint64_t t_us, std::span<const std::uint8_t> 
     state_->deliver_garbage(t_us, std::move(garbage));
   }
   if (!fate.dropped) {
-    stats.bits_flipped += detail::flipped_bits(bytes, data, dropped);
+    const std::uint64_t flipped = detail::flipped_bits(bytes, data, dropped);
+    stats.bits_flipped += flipped;
     stats.bytes_dropped += bytes_dropped;
+    stats.units_corrupted += flipped > 0 || bytes_dropped > 0 ? 1U : 0U;
   }
   if (bytes_dropped > 0) {
     detail::erase_marked(data, dropped);

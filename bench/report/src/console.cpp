@@ -99,6 +99,27 @@ std::string summary_table(std::span<const RunSummary> runs) {
   return table;
 }
 
+std::optional<std::string> audit_totals_line(std::span<const RunSummary> runs) {
+  trace::CorruptionAudit total;
+  std::size_t audited = 0;
+  for (const RunSummary& run : runs) {
+    if (!run.audit) continue;
+    ++audited;
+    for (const trace::CorruptionAuditField& field : trace::corruption_audit_fields()) {
+      total.*field.member += *run.audit.*field.member;
+    }
+  }
+  if (audited == 0) return std::nullopt;
+  std::string line = "corruption audit, host to firmware, " + std::to_string(audited) +
+                     (audited == 1 ? " run" : " runs") + " with link faults:";
+  const char* separator = " ";
+  for (const trace::CorruptionAuditField& field : trace::corruption_audit_fields()) {
+    line += separator + std::to_string(total.*field.member) + " " + field.words;
+    separator = ", ";
+  }
+  return line;
+}
+
 std::string closing_line(std::span<const RunSummary> runs) {
   const std::size_t passed = count_passed(runs);
   return std::to_string(passed) + " passed, " + std::to_string(runs.size() - passed) + " failed";

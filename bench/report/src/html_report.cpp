@@ -226,6 +226,18 @@ std::string link_table(const Trace& trace) {
   return html + "</table>\n";
 }
 
+std::string audit_table(const Trace& trace) {
+  if (!trace.audit) {
+    return "<p class=\"none\">not audited (only in-process runs with link faults are)</p>\n";
+  }
+  std::string html = "<table>\n" + header_row({"host to firmware", "count"});
+  for (const trace::CorruptionAuditField& field : trace::corruption_audit_fields()) {
+    html += "<tr>" + cell(field.words) + cell(std::to_string(*trace.audit.*field.member), "num") +
+            "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
 std::string firmware_text(const Trace& trace) {
   if (trace.firmware.names.empty() && trace.firmware.flags == 0) {
     return "<p class=\"none\">no fault flags raised</p>\n";
@@ -265,6 +277,7 @@ std::string render_run_page(const RunRecord& record) {
                                        "BEMF (counts)", &trace::PortSample::bemf_counts));
   body += "<h2>Faults</h2>\n" + faults_table(trace);
   body += "<h2>Link statistics</h2>\n" + link_table(trace);
+  body += "<h2>Corruption audit</h2>\n" + audit_table(trace);
   body += "<h2>Firmware fault flags</h2>\n" + firmware_text(trace);
   return html_page((passed ? "PASS " : "FAIL ") + run_label(trace.header, record.several_seeds) +
                        " - hilbench",

@@ -66,7 +66,8 @@ RunSummary summarize(const RunRecord& record) {
                     trace.steps,
                     simulated_duration_us(trace),
                     record.wall_time_s,
-                    run_page_path(trace.header, record.several_seeds)};
+                    run_page_path(trace.header, record.several_seeds),
+                    trace.audit};
 }
 
 std::size_t count_passed(std::span<const RunSummary> runs) {

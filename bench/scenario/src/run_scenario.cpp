@@ -134,6 +134,25 @@ RunFacts facts_of(const RunObservation& run, const session::RunSession& session)
   return facts;
 }
 
+// The corruption audit's counters for the trace, and the failure a record acted on that the
+// host never sent is: no expectation can allow it.
+void record_audit(session::RunSession& session, trace::Trace& trace,
+                  std::vector<std::string>& failures) {
+  const session::CommandAudit* audit = session.command_audit();
+  if (audit == nullptr) return;
+  const session::AuditCounts counts = audit->counts(session.link_faults()->outgoing_stats());
+  trace.audit = trace::CorruptionAudit{counts.frames_sent, counts.frames_corrupted,
+                                       counts.frames_rejected, counts.frames_lost,
+                                       counts.accepted_corrupted};
+  if (counts.accepted_corrupted > 0) {
+    failures.push_back("the firmware acted on " + std::to_string(counts.accepted_corrupted) +
+                       " record(s) the host never sent (corrupted on the link and accepted; "
+                       "first: " + audit->first_accepted_corrupted().value_or("?") +
+                       "): the link's integrity check let them through, a protocol or firmware "
+                       "defect to report with this scenario and seed");
+  }
+}
+
 RunRecordings assemble(const Scenario& scenario, std::uint64_t seed, detail::Recorder& recorder,
                        std::vector<trace::FaultEvent> faults, std::uint8_t final_flags,
                        const detail::LinkRecovery& recovery, session::RunSession& session) {
@@ -147,6 +166,7 @@ RunRecordings assemble(const Scenario& scenario, std::uint64_t seed, detail::Rec
   std::vector<std::vector<std::string>> step_failures;
   std::vector<std::string> failures;
   if (std::string broken = session.failure(); !broken.empty()) failures.push_back(broken);
+  record_audit(session, trace, failures);
   const Scenario checked =
       run.has_truth ? scenario : detail::without_truth_expectations(
                                         scenario, transport::to_string(session.link_spec()), failures);

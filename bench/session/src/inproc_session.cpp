@@ -39,6 +39,11 @@ InprocSession::InprocSession(const InprocSessionConfig& config)
   }
   if (config.wrap_endpoint) wrapped_ = config.wrap_endpoint(*link_endpoint_);
   link_ = std::make_unique<MessageLink>(wrapped_ ? *wrapped_ : *link_endpoint_);
+  if (faulty_) {
+    audit_ = std::make_unique<CommandAudit>(medium_of(config.firmware));
+    link_->set_audit(audit_.get());
+    emulator_->set_command_observer(audit_.get());
+  }
   clock_ = std::make_unique<EmulatorLinkClock>(*emulator_);
   platform_ = std::make_unique<ProtocolPlatform>(*link_, *clock_, config.platform);
   runner_ = std::make_unique<stack::Runner>(*platform_, config.robot);

@@ -21,6 +21,7 @@ Queued MessageLink::queue_record(std::uint8_t id, std::span<const std::uint8_t> 
                             : queue_can(id, payload);
   if (queued.error == proto::Error::Ok) {
     ++sent_.messages_queued;
+    if (audit_ != nullptr) audit_->sent(id, queued.sequence, payload);
   }
   return queued;
 }

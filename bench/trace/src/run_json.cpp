@@ -61,6 +61,22 @@ Json link_json(const LinkStatistics& link) {
   return object;
 }
 
+Json audit_json(const CorruptionAudit& audit) {
+  Json object = Json::object();
+  for (const CorruptionAuditField& field : corruption_audit_fields()) {
+    object[field.name] = audit.*field.member;
+  }
+  return object;
+}
+
+CorruptionAudit parse_audit(const Json& json) {
+  CorruptionAudit audit;
+  for (const CorruptionAuditField& field : corruption_audit_fields()) {
+    audit.*field.member = json.at(field.name).get<std::uint64_t>();
+  }
+  return audit;
+}
+
 TraceHeader parse_header(const Json& json) {
   TraceHeader header;
   header.scenario = json.at("scenario").get<std::string>();
@@ -128,6 +144,9 @@ Trace parse_trace(const Json& json) {
   for (const LinkStatisticField& field : link_statistic_fields()) {
     trace.link.*field.member = json.at("link_statistics").at(field.name).get<std::uint64_t>();
   }
+  if (const auto audit = json.find("corruption_audit"); audit != json.end()) {
+    trace.audit = parse_audit(*audit);
+  }
   trace.firmware.flags = json.at("firmware_faults").at("flags").get<std::uint32_t>();
   trace.firmware.names = json.at("firmware_faults").at("names").get<std::vector<std::string>>();
   return trace;
@@ -144,15 +163,17 @@ std::string render_run_json(const Trace& trace) {
   for (const FaultEvent& fault : trace.faults) {
     faults.push_back(fault_json(fault));
   }
-  const Json json = {
+  Json json = {
       {"format", "hilbench-run"},
       {"version", kTraceFormatVersion},
       {"header", header_json(trace.header)},
       {"verdict", {{"passed", trace.verdict.passed}, {"failures", trace.verdict.failures}}},
       {"steps", steps},
       {"faults", faults},
-      {"link_statistics", link_json(trace.link)},
-      {"firmware_faults", {{"flags", trace.firmware.flags}, {"names", trace.firmware.names}}}};
+      {"link_statistics", link_json(trace.link)}};
+  // Only audited runs have the key, so the run.json of every other run keeps its bytes.
+  if (trace.audit) json["corruption_audit"] = audit_json(*trace.audit);
+  json["firmware_faults"] = {{"flags", trace.firmware.flags}, {"names", trace.firmware.names}};
   // Invalid UTF-8 in a message (a garbage-byte fault echoed back) is replaced, not fatal.
   return json.dump(kIndent, ' ', false, Json::error_handler_t::replace) + "\n";
 }

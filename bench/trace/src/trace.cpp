@@ -25,6 +25,14 @@ constexpr std::array<LinkStatisticField, 11> kLinkStatisticFields{{
     {"reconnects", &LinkStatistics::reconnects},
 }};
 
+constexpr std::array<CorruptionAuditField, 5> kCorruptionAuditFields{{
+    {"frames_sent", "frames sent", &CorruptionAudit::frames_sent},
+    {"frames_corrupted", "corrupted", &CorruptionAudit::frames_corrupted},
+    {"frames_rejected", "rejected", &CorruptionAudit::frames_rejected},
+    {"frames_lost", "lost", &CorruptionAudit::frames_lost},
+    {"accepted_corrupted", "accepted corrupted", &CorruptionAudit::accepted_corrupted},
+}};
+
 template <typename Enum, std::size_t N>
 std::optional<Enum> parse_name(const std::array<const char*, N>& names, std::string_view text) {
   for (std::size_t i = 0; i < N; ++i) {
@@ -50,6 +58,7 @@ const char* to_string(WireMedium medium) {
 }
 
 std::span<const LinkStatisticField> link_statistic_fields() { return kLinkStatisticFields; }
+std::span<const CorruptionAuditField> corruption_audit_fields() { return kCorruptionAuditFields; }
 
 std::optional<PortMode> parse_port_mode(std::string_view text) {
   return parse_name<PortMode>(kModeNames, text);

@@ -32,6 +32,9 @@ void FirmwareCore::on_record(std::uint8_t id, std::uint8_t sequence,
     refuse(id, sequence, decoded);
     return;
   }
+  if (observer_ != nullptr) {
+    observer_->on_command(id, sequence, payload);
+  }
   if (versions_agreed_) {
     // Any valid host record proves the link alive, even one refused for what it asks.
     watchdog_.feed(hardware_.micros());

@@ -55,7 +55,12 @@ void FirmwareCore::service() {
   advance_uptime(now);
   // The link first, so a command that arrived by now counts for the watchdog and the control
   // update of this very event.
+  const std::uint32_t rejected_before = link().counters().rejected();
   link().poll(hardware_, *this);
+  if (const std::uint32_t rejected = link().counters().rejected() - rejected_before;
+      observer_ != nullptr && rejected > 0) {
+    observer_->on_rejected(rejected);
+  }
   check_watchdog(now);
   motors_.service();
   report_abandoned_moves();

@@ -1,6 +1,7 @@
 # The bench's platform over the protocol, the in-process session and the conformance suite.
 hil_add_gtest(hil_bench_platform_tests LABELS unit
   SOURCES
+    command_audit_test.cpp
     command_mapping_test.cpp
     inproc_session_test.cpp
     message_link_test.cpp

@@ -128,6 +128,57 @@ TEST(InprocSession, SilentFirmwareEndsTheStepWithLinkLost) {
             emulator::firmware::MotorMode::kOff);
 }
 
+// The audit comes with the link fault channels; none are active here, so what the firmware acts
+// on is exactly what the host sent, unless the test's endpoint forges a frame on the way.
+InprocSessionConfig audited_session(test::RefilteringEndpoint::Rewrite rewrite) {
+  InprocSessionConfig config = mecanum_session(3);
+  config.link_faults = faults::CanBusConfig{};
+  config.wrap_endpoint = [rewrite = std::move(rewrite)](transport::Endpoint& inner) {
+    return std::make_unique<test::RefilteringEndpoint>(
+        inner, [](std::uint8_t, std::span<const std::uint8_t>, std::size_t) { return false; },
+        rewrite);
+  };
+  return config;
+}
+
+TEST(InprocSession, OnlyARunWithLinkFaultsIsAudited) {
+  InprocSession session(mecanum_session(3));
+  EXPECT_EQ(session.command_audit(), nullptr);
+}
+
+TEST(InprocSession, TheAuditFindsEveryCommandTheFirmwareActedOnAmongWhatTheHostSent) {
+  InprocSession session(audited_session([](std::uint8_t, std::vector<std::uint8_t>&) {}));
+  ASSERT_TRUE(session.connect().ok);
+  session.run(drive_forward({.cm = 20}), 10.0);
+  ASSERT_NE(session.command_audit(), nullptr);
+  const AuditCounts counts = session.command_audit()->counts(session.link_faults()->outgoing_stats());
+  EXPECT_GT(counts.frames_sent, 100U);  // about 2 s at one frame per 10 ms control period
+  EXPECT_EQ(counts.frames_corrupted, 0U);
+  EXPECT_EQ(counts.frames_rejected, 0U);
+  EXPECT_EQ(counts.frames_lost, 0U);
+  EXPECT_EQ(counts.accepted_corrupted, 0U);
+}
+
+TEST(InprocSession, AForgedFrameWithAValidCrcIsCountedAsAcceptedCorrupted) {
+  // What no CRC can catch: a frame changed and re-framed on the way, so it is valid on the wire.
+  int velocity_records = 0;
+  InprocSession session(
+      audited_session([&velocity_records](std::uint8_t id, std::vector<std::uint8_t>& payload) {
+        if (id == static_cast<std::uint8_t>(proto::MessageId::MotorVelocity) &&
+            ++velocity_records == 40) {
+          payload[1] ^= 0x01U;  // one count more or less of target speed
+        }
+      }));
+  ASSERT_TRUE(session.connect().ok);
+  session.run(drive_forward({.cm = 20}), 10.0);
+  ASSERT_GE(velocity_records, 40);
+  const CommandAudit& audit = *session.command_audit();
+  EXPECT_EQ(audit.counts(session.link_faults()->outgoing_stats()).accepted_corrupted, 1U);
+  ASSERT_TRUE(audit.first_accepted_corrupted().has_value());
+  EXPECT_NE(audit.first_accepted_corrupted()->find("(MotorVelocity)"), std::string::npos)
+      << *audit.first_accepted_corrupted();
+}
+
 TEST(InprocSession, FirmwareResetMidMissionIsFollowedByAFreshHandshake) {
   InprocSession session(mecanum_session(3));
   ASSERT_TRUE(session.connect().ok);

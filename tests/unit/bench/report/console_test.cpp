@@ -35,6 +35,16 @@ TEST(Console, ClosingLineCountsPassedAndFailed) {
   EXPECT_EQ(closing_line({}), "0 passed, 0 failed");
 }
 
+TEST(Console, AuditTotalsSumTheAuditedRunsOnly) {
+  std::vector<RunSummary> runs(3, run("x", true, 0.1));
+  EXPECT_FALSE(audit_totals_line(runs).has_value());
+  runs[0].audit = trace::CorruptionAudit{340, 17, 18, 17, 0};
+  runs[2].audit = trace::CorruptionAudit{360, 24, 24, 25, 1};
+  EXPECT_EQ(audit_totals_line(runs),
+            "corruption audit, host to firmware, 2 runs with link faults: 700 frames sent, "
+            "41 corrupted, 42 rejected, 42 lost, 1 accepted corrupted");
+}
+
 TEST(Console, SummaryTableAlignsColumnsAndListsEveryFailure) {
   const std::vector<RunSummary> runs{
       run("wheel_order/mecanum_forward", true, 0.84),

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "example_trace.hpp"
+#include "hil/bench/trace/file_io.hpp"
 #include "hil/bench/trace/trace_hash.hpp"
 #include "temp_dir.hpp"
 
@@ -49,6 +50,25 @@ TEST(TraceFiles, DirectoryReadsBackAsTheSameTrace) {
   ASSERT_TRUE(read.ok()) << read.error().message;
   EXPECT_EQ(*read, trace);
   EXPECT_EQ(read_trace_hash(dir.path() / "run").value(), *hash);
+}
+
+TEST(TraceFiles, TheCorruptionAuditIsInRunJsonOfAuditedRunsOnly) {
+  const test::TempDir dir("trace-audit");
+  Trace audited = test::make_example_trace();
+  audited.audit = CorruptionAudit{343, 17, 18, 17, 0};
+  ASSERT_TRUE(write_trace_directory(dir.path() / "audited", audited, {}).ok());
+  ASSERT_TRUE(write_trace_directory(dir.path() / "plain", test::make_example_trace(), {}).ok());
+  const auto read = read_trace_directory(dir.path() / "audited", {});
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  EXPECT_EQ(read->audit, audited.audit);
+  const auto text = [&](const char* run) {
+    return read_whole_file(dir.path() / run / "run.json").value();
+  };
+  EXPECT_NE(text("audited").find("\"corruption_audit\": {\n  \"frames_sent\": 343,"),
+            std::string::npos);
+  // A run without the audit keeps the run.json (and trace hash) it had before the audit.
+  EXPECT_EQ(text("plain").find("corruption_audit"), std::string::npos);
+  EXPECT_FALSE(read_trace_directory(dir.path() / "plain", {})->audit.has_value());
 }
 
 TEST(TraceFiles, ManifestListsEachFileWithSizeAndHash) {

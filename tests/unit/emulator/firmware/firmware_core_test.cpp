@@ -100,6 +100,38 @@ TEST_P(FirmwareCoreTest, InvalidCommandsAreNackedWithTheirCodeAndChangeNothing) 
   EXPECT_EQ(statuses.back().flags & proto::status_flag::kInvalidCommand, 0);
 }
 
+struct RecordingObserver final : CommandObserver {
+  void on_command(std::uint8_t id, std::uint8_t, std::span<const std::uint8_t> payload) override {
+    commands.emplace_back(id, std::vector<std::uint8_t>(payload.begin(), payload.end()));
+  }
+  void on_rejected(std::uint32_t count) override { rejected += count; }
+  std::vector<std::pair<std::uint8_t, std::vector<std::uint8_t>>> commands;
+  std::uint32_t rejected = 0;
+};
+
+TEST_P(FirmwareCoreTest, TheCommandObserverSeesWhatIsActedOnAndCountsWhatIsRejected) {
+  RecordingObserver observer;
+  core.set_command_observer(&observer);
+  handshake();
+  host.send(proto::MotorPwm{1, 120});
+  const std::uint8_t out_of_range[] = {1, 0xF4, 0x01};  // duty 500 > 399
+  host.send_raw(static_cast<std::uint8_t>(proto::MessageId::MotorPwm), out_of_range);
+  const std::uint8_t too_short[] = {1};
+  host.send_raw(static_cast<std::uint8_t>(proto::MessageId::MotorPwm), too_short);
+  run_us(3000);
+  ASSERT_EQ(observer.commands.size(), 2U);
+  EXPECT_EQ(observer.commands[0].first, static_cast<std::uint8_t>(proto::MessageId::Hello));
+  EXPECT_EQ(observer.commands[1].first, static_cast<std::uint8_t>(proto::MessageId::MotorPwm));
+  EXPECT_EQ(observer.commands[1].second, (std::vector<std::uint8_t>{1, 120, 0}));
+  EXPECT_EQ(observer.rejected, 2U);
+  // A power-on reset loses the firmware's RAM, not the bench's observer; a command refused for
+  // what it asks (versions not agreed) was still acted on.
+  core.reset();
+  host.send(proto::MotorPwm{1, 120});
+  run_us(3000);
+  EXPECT_EQ(observer.commands.size(), 3U);
+}
+
 TEST_P(FirmwareCoreTest, SpeedModeIsAcknowledgedAndRefusesClosedLoop) {
   handshake();
   host.send(proto::SpeedMode{true});

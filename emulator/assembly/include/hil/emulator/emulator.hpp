@@ -56,6 +56,10 @@ class Emulator {
   Plant& plant() { return plant_; }
   const Plant& plant() const { return plant_; }
   const firmware::FirmwareCore& firmware() const { return core_; }
+  // Sees every host record the firmware acts on (the bench's corruption audit); nullptr: none.
+  void set_command_observer(firmware::CommandObserver* observer) {
+    core_.set_command_observer(observer);
+  }
 
  private:
   // The board as the firmware sees it: the plant's sensors and actuators, the clock, the links.

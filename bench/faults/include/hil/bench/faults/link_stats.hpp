@@ -15,6 +15,11 @@ struct LinkStats {
   std::uint64_t bits_flipped = 0;             // serial: flipped in delivered data
   std::uint64_t bytes_dropped = 0;            // serial only
   std::uint64_t garbage_bytes = 0;
+  std::uint64_t units_garbage = 0;  // noise chunks (serial) or alien frames (CAN) added
+  // Units the link spoiled: serial chunks delivered with flipped bits or lost bytes; CAN frames a
+  // bit error hit at least once (the bus destroys every such attempt, so what arrives is a clean
+  // retransmission or nothing).
+  std::uint64_t units_corrupted = 0;
   // CAN bus error handling (CanFaultChannel only).
   std::uint64_t can_error_frames = 0;
   std::uint64_t can_retransmissions = 0;

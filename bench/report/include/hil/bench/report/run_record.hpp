@@ -31,6 +31,7 @@ struct RunSummary {
   std::uint64_t simulated_us = 0;
   double wall_time_s = 0.0;
   std::string page;  // the run's HTML page relative to the report directory
+  std::optional<trace::CorruptionAudit> audit;  // audited runs only
 };
 
 [[nodiscard]] std::string run_label(const trace::TraceHeader& header, bool several_seeds);

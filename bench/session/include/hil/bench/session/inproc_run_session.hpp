@@ -26,6 +26,9 @@ class InprocRunSession final : public RunSession {
   [[nodiscard]] std::optional<hilemu_client::TruthSample> truth() const override;
   [[nodiscard]] std::unique_ptr<faults::FaultApplier> fault_applier(double noise_scale) override;
   [[nodiscard]] faults::FaultyEndpoint* link_faults() override { return session_.link_faults(); }
+  [[nodiscard]] const CommandAudit* command_audit() const override {
+    return session_.command_audit();
+  }
   [[nodiscard]] std::string failure() const override { return {}; }
 
   [[nodiscard]] InprocSession& session() { return session_; }

@@ -12,6 +12,7 @@
 
 #include "hil/bench/faults/faulty_endpoint.hpp"
 #include "hil/bench/session/clock.hpp"
+#include "hil/bench/session/command_audit.hpp"
 #include "hil/bench/session/emulator_endpoint.hpp"
 #include "hil/bench/session/message_link.hpp"
 #include "hil/bench/session/protocol_platform.hpp"
@@ -37,6 +38,7 @@ struct InprocSessionConfig {
   bool log_wire = false;
   // Link fault channels (faults::FaultyEndpoint) between the emulator's endpoint and the
   // platform, on the simulated clock; the CAN bus model is used when the firmware speaks CAN.
+  // With them comes the corruption audit (CommandAudit) of what the firmware acts on.
   // Without, bytes and frames pass untouched and nothing is added to the run.
   std::optional<faults::CanBusConfig> link_faults;
   // Optional: a decorator between the link (the fault channels if any, else the emulator's
@@ -87,6 +89,8 @@ class InprocSession {
   [[nodiscard]] const EmulatorEndpoint& endpoint() const { return *endpoint_; }
   // The link fault channels, when the configuration asked for them.
   [[nodiscard]] faults::FaultyEndpoint* link_faults() { return faulty_; }
+  // The corruption audit, which comes with the link fault channels.
+  [[nodiscard]] const CommandAudit* command_audit() const { return audit_.get(); }
   [[nodiscard]] std::uint64_t control_period_us() const { return period_us_; }
 
  private:
@@ -97,6 +101,7 @@ class InprocSession {
   EmulatorEndpoint* endpoint_;
   std::unique_ptr<transport::Endpoint> link_endpoint_;  // the emulator's or the fault channels
   faults::FaultyEndpoint* faulty_ = nullptr;
+  std::unique_ptr<CommandAudit> audit_;
   std::unique_ptr<transport::Endpoint> wrapped_;  // the decorator, when one was configured
   std::unique_ptr<MessageLink> link_;
   std::unique_ptr<EmulatorLinkClock> clock_;

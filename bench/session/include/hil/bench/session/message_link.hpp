@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "hil/bench/session/command_audit.hpp"
 #include "hil/protocol/can.hpp"
 #include "hil/protocol/serial.hpp"
 #include "hil/transport/endpoint.hpp"
@@ -77,6 +78,8 @@ class MessageLink {
   // Receive-side counters of this end (frames ok, lost, every rejection by kind).
   [[nodiscard]] const protocol::LinkCounters& counters() const;
   [[nodiscard]] const SendStatistics& send_statistics() const { return sent_; }
+  // Tells `audit` every record queued from now on (nullptr: none); raw writes bypass it.
+  void set_audit(CommandAudit* audit) { audit_ = audit; }
 
  private:
   Queued queue_serial(std::uint8_t id, std::span<const std::uint8_t> payload);
@@ -96,6 +99,7 @@ class MessageLink {
   std::vector<std::uint8_t> pending_bytes_;
   std::vector<protocol::CanFrame> pending_frames_;
   SendStatistics sent_;
+  CommandAudit* audit_ = nullptr;
 };
 
 }  // namespace hil::bench::session

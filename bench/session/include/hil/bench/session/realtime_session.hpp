@@ -55,6 +55,8 @@ class RealtimeSession final : public RunSession {
   [[nodiscard]] std::optional<hilemu_client::TruthSample> truth() const override;
   [[nodiscard]] std::unique_ptr<faults::FaultApplier> fault_applier(double noise_scale) override;
   [[nodiscard]] faults::FaultyEndpoint* link_faults() override { return faulty_; }
+  // The firmware runs in another process or on a board: nothing to audit here.
+  [[nodiscard]] const CommandAudit* command_audit() const override { return nullptr; }
   [[nodiscard]] std::string failure() const override;
 
   // Wall time between the starts of consecutive ticks since start(), for jitter figures.

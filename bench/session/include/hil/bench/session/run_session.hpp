@@ -12,6 +12,7 @@
 #include "hil/bench/faults/applier.hpp"
 #include "hil/bench/faults/faulty_endpoint.hpp"
 #include "hil/bench/hilemu_client/truth_sample.hpp"
+#include "hil/bench/session/command_audit.hpp"
 #include "hil/bench/session/emulator_endpoint.hpp"
 #include "hil/bench/session/inproc_session.hpp"
 #include "hil/bench/session/protocol_platform.hpp"
@@ -53,6 +54,9 @@ class RunSession {
   [[nodiscard]] virtual std::unique_ptr<faults::FaultApplier> fault_applier(double noise_scale) = 0;
   // The link fault channels in front of the platform, when the session was asked for them.
   [[nodiscard]] virtual faults::FaultyEndpoint* link_faults() = 0;
+  // The corruption audit of what the firmware acted on: in process with link faults only (the
+  // firmware must be in this process); nothing otherwise.
+  [[nodiscard]] virtual const CommandAudit* command_audit() const = 0;
   // Why the session stopped working (hilemu exited, the control channel broke); empty while fine.
   [[nodiscard]] virtual std::string failure() const = 0;
 };

@@ -145,6 +145,26 @@ struct LinkStatisticField {
 };
 [[nodiscard]] std::span<const LinkStatisticField> link_statistic_fields();
 
+// The corruption audit of an in-process run with link faults, host to firmware, in frames:
+// every record the firmware acted on compared with what the host sent under its sequence number
+// (docs/faults.md, "The corruption audit").
+struct CorruptionAudit {
+  std::uint64_t frames_sent = 0;
+  std::uint64_t frames_corrupted = 0;    // spoiled on the link, and noise the link added
+  std::uint64_t frames_rejected = 0;     // refused by the firmware before acting on them
+  std::uint64_t frames_lost = 0;         // sent and never acted on
+  std::uint64_t accepted_corrupted = 0;  // records acted on that the host never sent: must be 0
+  friend bool operator==(const CorruptionAudit&, const CorruptionAudit&) = default;
+};
+
+// The audit's counters by name, in the order files and reports list them.
+struct CorruptionAuditField {
+  const char* name;   // the run.json key
+  const char* words;  // after the number in console lines: "61 corrupted"
+  std::uint64_t CorruptionAudit::*member;
+};
+[[nodiscard]] std::span<const CorruptionAuditField> corruption_audit_fields();
+
 // The firmware's fault flags at the end of the run, as bits and by name.
 struct FirmwareFaults {
   std::uint32_t flags = 0;
@@ -178,6 +198,7 @@ struct Trace {
   std::vector<FaultEvent> faults;
   std::vector<StepResult> steps;
   LinkStatistics link;
+  std::optional<CorruptionAudit> audit;  // runs without it were not audited
   FirmwareFaults firmware;
   Verdict verdict;
   friend bool operator==(const Trace&, const Trace&) = default;

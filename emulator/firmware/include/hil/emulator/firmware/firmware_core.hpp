@@ -12,6 +12,7 @@
 #include <span>
 
 #include "hil/emulator/firmware/can_link.hpp"
+#include "hil/emulator/firmware/command_observer.hpp"
 #include "hil/emulator/firmware/firmware_config.hpp"
 #include "hil/emulator/firmware/hardware.hpp"
 #include "hil/emulator/firmware/link_adapter.hpp"
@@ -41,6 +42,8 @@ class FirmwareCore final : private RecordReceiver {
   void trip_link_watchdog();
   std::uint32_t next_event_us() const;
   void service();
+  // Not RAM of the firmware: a reset keeps it. nullptr: none.
+  void set_command_observer(CommandObserver* observer) { observer_ = observer; }
 
   std::uint8_t status_flags() const;
   bool versions_agreed() const { return versions_agreed_; }
@@ -115,6 +118,7 @@ class FirmwareCore final : private RecordReceiver {
   std::uint32_t telemetry_tick_ = 0;
   ImuSample imu_{};
   std::uint32_t dropped_sends_ = 0;
+  CommandObserver* observer_ = nullptr;
 };
 
 template <class Message>
