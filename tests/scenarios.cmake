@@ -46,13 +46,15 @@ foreach(scenario_file IN LISTS hil_bundled_scenarios)
              COMMAND hilbench run --link pty ${scenario_file})
     # Real time: a run lasts as long as its mission (at most its max_duration, 30 s at most in
     # the bundled files) plus hilemu's start; 90 s means it hung.
-    set_tests_properties(scenario-pty/${scenario_name} PROPERTIES LABELS scenario-pty TIMEOUT 90)
+    # Exit 3: inconclusive, the machine too loaded to keep real time; skipped, not failed.
+    set_tests_properties(scenario-pty/${scenario_name} PROPERTIES LABELS scenario-pty TIMEOUT 90
+                         SKIP_RETURN_CODE 3)
   endif()
   if(HIL_VCAN_SCENARIOS AND (can_medium OR NOT link_bounds))
     add_test(NAME scenario-vcan/${scenario_name}
              COMMAND hilbench run --link can:vcan0 ${scenario_file})
     # Inside User-Mode Linux hilemu and the bench share one slow CPU; 120 s means it hung.
     set_tests_properties(scenario-vcan/${scenario_name} PROPERTIES LABELS vcan RUN_SERIAL TRUE
-                         TIMEOUT 120)
+                         TIMEOUT 120 SKIP_RETURN_CODE 3)
   endif()
 endforeach()

@@ -12,6 +12,7 @@ add_library(hil_bench_session STATIC
   src/protocol_platform.cpp
   src/realtime_session.cpp
   src/session_factory.cpp
+  src/tick_lateness.cpp
   src/wire_tap.cpp
 )
 add_library(hil::bench_session ALIAS hil_bench_session)

@@ -2,8 +2,7 @@
 // anything runs), then runs each scenario and seed, `-j N` at a time in threads (in process each
 // run is lockstep and independent, so parallel runs give the same traces; over `--link pty`
 // each run spawns its own hilemu on its own pty), printing a progress line as each finishes,
-// then the summary table and the closing line. Exit 0 all passed, 1 failures, 2 usage or
-// configuration errors.
+// then the summary table and the closing line. Exit status: kRunExitStatus below.
 #include "run_command.hpp"
 
 #include <atomic>
@@ -26,12 +25,21 @@
 #include "hil/bench/report/junit.hpp"
 #include "hil/bench/scenario/scenario_file.hpp"
 #include "hil/bench/scenario/suite.hpp"
+#include "hil/bench/session/tick_lateness.hpp"
 #include "hil/transport/link_spec.hpp"
 
 namespace hil::bench::app {
 namespace {
 
 namespace sc = hil::bench::scenario;
+
+// What --help says of the exit status; the bound is the session's (TickLateness).
+const std::string kRunExitStatus =
+    "Exit status: 0 every run passed; 1 a run failed; 2 usage or configuration error; 3 no run "
+    "failed, but one was inconclusive: over a real link (pty, serial, CAN) a control tick "
+    "started more than " + std::to_string(hil::bench::session::kLateTickPeriods) +
+    " control periods (30 ms for the bundled robots' 10 ms) after it was due, so the machine "
+    "was too loaded for the run to say anything about the robot (\"machine too loaded: ...\").";
 
 // Seeds per scenario: a sweep of a thousand runs of each is already hours of a suite.
 constexpr unsigned kMaxSeeds = 1000;
@@ -174,7 +182,8 @@ int run_all(const RunCommandOptions& options) {
     }
   }
   if (errors) return kExitBadInput;
-  return report::count_passed(summaries) == summaries.size() ? kExitOk : kExitFailures;
+  if (report::count_failed(summaries) > 0) return kExitFailures;
+  return report::count_inconclusive(summaries) > 0 ? kExitInconclusive : kExitOk;
 }
 
 }  // namespace
@@ -208,6 +217,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "Write the run's wire traffic, both directions, to this pcapng file (one run "
                   "only; docs/wireshark.md)")
       ->type_name("FILE");
+  run->footer(kRunExitStatus);
   run->callback([options, &exit_code] { exit_code = run_all(*options); });
 }
 

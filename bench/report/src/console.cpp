@@ -25,20 +25,18 @@ std::string pad_left(const std::string& text, std::size_t width) {
   return std::string(width > text.size() ? width - text.size() : 0, ' ') + text;
 }
 
-const char* result_word(bool passed) { return passed ? "PASS" : "FAIL"; }
-
 std::string steps_cell(const RunSummary& run) {
   return std::to_string(count_passed_steps(run)) + "/" + std::to_string(run.steps.size());
 }
 
 std::array<std::string, kColumns> row_cells(const RunSummary& run) {
-  return {result_word(run.passed),
+  return {result_word(run),
           run.label,
           steps_cell(run),
           trace::format_fixed(static_cast<double>(run.simulated_us) / kMicrosPerSecond,
                               kSimulatedDecimals),
           trace::format_fixed(run.wall_time_s, kWallDecimals),
-          run.failures.empty() ? std::string() : run.failures.front()};
+          first_reason(run)};
 }
 
 std::string format_row(const std::array<std::string, kColumns>& cells,
@@ -63,7 +61,7 @@ std::string progress_line(std::size_t index, std::size_t total, const RunSummary
   std::string line = "[";
   line += pad_left(std::to_string(index), width);
   line += "/" + std::to_string(total) + "] ";
-  line += result_word(run.passed);
+  line += result_word(run);
   line += " " + run.label + "  ";
   line += trace::format_fixed(run.wall_time_s, kWallDecimals) + " s";
   return line;
@@ -92,7 +90,8 @@ std::string summary_table(std::span<const RunSummary> runs) {
   std::string table = format_row(heading, widths) + "\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
     table += format_row(rows[r], widths) + "\n";
-    for (std::size_t f = 1; f < runs[r].failures.size(); ++f) {
+    // An inconclusive run's reason took the column: its failures follow, none left out.
+    for (std::size_t f = runs[r].inconclusive.empty() ? 1 : 0; f < runs[r].failures.size(); ++f) {
       table += indent + runs[r].failures[f] + "\n";
     }
   }
@@ -121,8 +120,9 @@ std::optional<std::string> audit_totals_line(std::span<const RunSummary> runs) {
 }
 
 std::string closing_line(std::span<const RunSummary> runs) {
-  const std::size_t passed = count_passed(runs);
-  return std::to_string(passed) + " passed, " + std::to_string(runs.size() - passed) + " failed";
+  const std::size_t inconclusive = count_inconclusive(runs);
+  return std::to_string(count_passed(runs)) + " passed, " + std::to_string(count_failed(runs)) +
+         " failed" + (inconclusive > 0 ? ", " + std::to_string(inconclusive) + " inconclusive" : "");
 }
 
 }  // namespace hil::bench::report

@@ -164,11 +164,25 @@ std::string facts_table(const RunRecord& record) {
   return html + "</table>\n";
 }
 
+const char* css_class(const RunSummary& run) {
+  if (!run.inconclusive.empty()) return "inconclusive";
+  return run.passed ? "pass" : "fail";
+}
+
 std::string failures_list(const Trace& trace) {
-  if (trace.verdict.failures.empty()) {
-    return "";
+  std::string html;
+  if (!trace.verdict.inconclusive.empty()) {
+    html = "<div class=\"failures\"><strong>Inconclusive</strong><p>" +
+           escape_text(trace.verdict.inconclusive) + "</p></div>\n";
   }
-  std::string html = "<div class=\"failures\"><strong>Failed expectations</strong><ul>\n";
+  if (trace.verdict.failures.empty()) {
+    return html;
+  }
+  html += std::string("<div class=\"failures\"><strong>") +
+          (trace.verdict.inconclusive.empty()
+               ? "Failed expectations"
+               : "What the expectations said (no verdict: the run was inconclusive)") +
+          "</strong><ul>\n";
   for (const std::string& failure : trace.verdict.failures) {
     html += "<li>" + escape_text(failure) + "</li>\n";
   }
@@ -262,9 +276,10 @@ std::string back_to_index(const std::string& page_path) {
 
 std::string render_run_page(const RunRecord& record) {
   const Trace& trace = record.trace;
-  const bool passed = trace.verdict.passed;
+  const RunSummary summary = summarize(record);
+  const std::string result = result_word(summary);
   std::string body = back_to_index(run_page_path(trace.header, record.several_seeds));
-  body += "<h1><span class=\"badge " + std::string(passed ? "pass\">PASS" : "fail\">FAIL") +
+  body += "<h1><span class=\"badge " + std::string(css_class(summary)) + "\">" + result +
           "</span>" + escape_text(run_label(trace.header, record.several_seeds)) + "</h1>\n";
   body += facts_table(record) + failures_list(trace);
   body += "<h2>Steps</h2>\n" + steps_table(trace);
@@ -279,7 +294,7 @@ std::string render_run_page(const RunRecord& record) {
   body += "<h2>Link statistics</h2>\n" + link_table(trace);
   body += "<h2>Corruption audit</h2>\n" + audit_table(trace);
   body += "<h2>Firmware fault flags</h2>\n" + firmware_text(trace);
-  return html_page((passed ? "PASS " : "FAIL ") + run_label(trace.header, record.several_seeds) +
+  return html_page(result + " " + run_label(trace.header, record.several_seeds) +
                        " - hilbench",
                    body);
 }
@@ -290,12 +305,12 @@ std::string render_index_page(std::span<const RunSummary> runs) {
                      header_row({"result", "run", "steps", "simulated (s)", "wall (s)",
                                  "first failure"});
   for (const RunSummary& run : runs) {
-    body += "<tr>" + result_cell(run.passed) + "<td><a href=\"" + escape_attribute(run.page) +
+    body += "<tr>" + cell(result_word(run), css_class(run)) + "<td><a href=\"" + escape_attribute(run.page) +
             "\">" + escape_text(run.label) + "</a></td>" +
             cell(std::to_string(count_passed_steps(run)) + "/" + std::to_string(run.steps.size()), "num") +
             cell(seconds_text(run.simulated_us), "num") +
             cell(trace::format_fixed(run.wall_time_s, kWallDecimals), "num") +
-            cell(run.failures.empty() ? "" : run.failures.front()) + "</tr>\n";
+            cell(first_reason(run)) + "</tr>\n";
   }
   return html_page("hilbench runs", body + "</table>\n");
 }

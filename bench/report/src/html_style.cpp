@@ -17,7 +17,8 @@ a { color: #1559b0; }
 .badge { font-size: 13px; font-weight: 700; padding: 3px 10px; border-radius: 4px; color: #fff; }
 .badge.pass, td.pass { background: #23863b; }
 .badge.fail, td.fail { background: #c62828; }
-td.pass, td.fail { color: #fff; font-weight: 700; text-align: center; }
+.badge.inconclusive, td.inconclusive { background: #8a6d00; }
+td.pass, td.fail, td.inconclusive { color: #fff; font-weight: 700; text-align: center; }
 table { border-collapse: collapse; background: #fff; margin: 6px 0; }
 th, td { border: 1px solid #d5dbe1; padding: 4px 9px; text-align: left; vertical-align: top; }
 th { background: #e9edf1; font-weight: 600; }

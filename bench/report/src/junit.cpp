@@ -50,7 +50,10 @@ std::string testcase(const RunSummary& run) {
   std::string xml = "    <testcase classname=\"" + escape_attribute(classname(run)) +
                     "\" name=\"" + escape_attribute(case_name(run)) + "\" time=\"" +
                     seconds(run.wall_time_s) + "\">\n";
-  if (!run.passed) {
+  if (!run.inconclusive.empty()) {
+    // Not a verdict on the robot: JUnit's "skipped", with the reason.
+    xml += "      <skipped message=\"" + escape_attribute(run.inconclusive) + "\"/>\n";
+  } else if (!run.passed) {
     const std::string message = run.failures.empty() ? "failed" : run.failures.front();
     std::string all;
     for (const std::string& failure : run.failures) {
@@ -71,8 +74,9 @@ std::string render_junit_xml(std::span<const RunSummary> runs) {
     total_s += run.wall_time_s;
   }
   const std::string counts = "tests=\"" + std::to_string(runs.size()) + "\" failures=\"" +
-                             std::to_string(runs.size() - count_passed(runs)) +
-                             "\" errors=\"0\" skipped=\"0\" time=\"" + seconds(total_s) + "\"";
+                             std::to_string(count_failed(runs)) + "\" errors=\"0\" skipped=\"" +
+                             std::to_string(count_inconclusive(runs)) + "\" time=\"" +
+                             seconds(total_s) + "\"";
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   xml += "<testsuites name=\"hilbench\" " + counts + ">\n";
   xml += "  <testsuite name=\"hilbench\" " + counts + ">\n";

@@ -63,6 +63,7 @@ RunSummary summarize(const RunRecord& record) {
                     trace.header.link_spec,
                     trace.verdict.passed,
                     trace.verdict.failures,
+                    trace.verdict.inconclusive,
                     trace.steps,
                     simulated_duration_us(trace),
                     record.wall_time_s,
@@ -73,6 +74,25 @@ RunSummary summarize(const RunRecord& record) {
 std::size_t count_passed(std::span<const RunSummary> runs) {
   return static_cast<std::size_t>(
       std::count_if(runs.begin(), runs.end(), [](const RunSummary& run) { return run.passed; }));
+}
+
+std::size_t count_inconclusive(std::span<const RunSummary> runs) {
+  return static_cast<std::size_t>(std::count_if(
+      runs.begin(), runs.end(), [](const RunSummary& run) { return !run.inconclusive.empty(); }));
+}
+
+std::size_t count_failed(std::span<const RunSummary> runs) {
+  return runs.size() - count_passed(runs) - count_inconclusive(runs);
+}
+
+const char* result_word(const RunSummary& run) {
+  if (!run.inconclusive.empty()) return "INCONCLUSIVE";
+  return run.passed ? "PASS" : "FAIL";
+}
+
+std::string first_reason(const RunSummary& run) {
+  if (!run.inconclusive.empty()) return run.inconclusive;
+  return run.failures.empty() ? std::string() : run.failures.front();
 }
 
 std::size_t count_passed_steps(const RunSummary& run) {

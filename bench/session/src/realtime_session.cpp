@@ -42,12 +42,14 @@ RealtimeSession::RealtimeSession(std::unique_ptr<transport::Endpoint> endpoint,
     : hilemu_(std::move(hilemu)),
       link_endpoint_(link_endpoint(std::move(endpoint), config, tap_, faulty_)),
       link_(std::make_unique<MessageLink>(*link_endpoint_)),
-      clock_(std::make_unique<SteadyLinkClock>(*link_endpoint_)),
+      clock_(config.clock ? config.clock(*link_endpoint_)
+                          : std::make_unique<SteadyLinkClock>(*link_endpoint_)),
       platform_(std::make_unique<ProtocolPlatform>(*link_, *clock_, config.platform)),
       runner_(std::make_unique<stack::Runner>(*platform_, config.robot)),
       link_spec_(config.link_spec),
       period_us_(period_us_of(config.robot)),
-      connect_timeout_us_(config.connect_timeout_us) {
+      connect_timeout_us_(config.connect_timeout_us),
+      lateness_(period_us_) {
   if (hilemu_) control_.emplace(*hilemu_);
 }
 
@@ -93,6 +95,7 @@ ConnectResult RealtimeSession::connect() {
 void RealtimeSession::start(const stack::Step& mission) {
   last_tick_us_.reset();
   periods_us_.clear();
+  lateness_ = TickLateness(period_us_);
   runner_->start(mission);
   platform_->pump();  // what start() commanded (calibration, first commands) goes out now
 }
@@ -103,7 +106,10 @@ stack::RunState RealtimeSession::tick() {
   const std::uint64_t deadline = last_tick_us_ ? std::max(now, *last_tick_us_ + period_us_) : now;
   serve_until(deadline);
   const std::uint64_t started = clock_->now_us();
-  if (last_tick_us_) periods_us_.push_back(static_cast<std::uint32_t>(started - *last_tick_us_));
+  if (last_tick_us_) {
+    periods_us_.push_back(static_cast<std::uint32_t>(started - *last_tick_us_));
+    lateness_.tick(*last_tick_us_ + period_us_, started);
+  }
   last_tick_us_ = started;
   const stack::RunState state = runner_->tick();
   platform_->pump();  // the commands of this tick leave now, not a period later

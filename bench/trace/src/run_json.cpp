@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,28 +54,30 @@ Json fault_json(const FaultEvent& fault) {
           {"parameters", parameters}};
 }
 
-Json link_json(const LinkStatistics& link) {
+// A struct of counters as an object, by its field table (link statistics, corruption audit).
+template <class Counters, class Field>
+Json counters_json(const Counters& counters, std::span<const Field> fields) {
   Json object = Json::object();
-  for (const LinkStatisticField& field : link_statistic_fields()) {
-    object[field.name] = link.*field.member;
+  for (const Field& field : fields) {
+    object[field.name] = counters.*field.member;
   }
   return object;
 }
 
-Json audit_json(const CorruptionAudit& audit) {
-  Json object = Json::object();
-  for (const CorruptionAuditField& field : corruption_audit_fields()) {
-    object[field.name] = audit.*field.member;
+template <class Counters, class Field>
+Counters parse_counters(const Json& json, std::span<const Field> fields) {
+  Counters counters;
+  for (const Field& field : fields) {
+    counters.*field.member = json.at(field.name).template get<std::uint64_t>();
   }
-  return object;
+  return counters;
 }
 
-CorruptionAudit parse_audit(const Json& json) {
-  CorruptionAudit audit;
-  for (const CorruptionAuditField& field : corruption_audit_fields()) {
-    audit.*field.member = json.at(field.name).get<std::uint64_t>();
-  }
-  return audit;
+Json verdict_json(const Verdict& verdict) {
+  Json json = {{"passed", verdict.passed}, {"failures", verdict.failures}};
+  // Only an inconclusive run has the key: every other run.json keeps its bytes.
+  if (!verdict.inconclusive.empty()) json["inconclusive"] = verdict.inconclusive;
+  return json;
 }
 
 TraceHeader parse_header(const Json& json) {
@@ -135,17 +138,16 @@ Trace parse_trace(const Json& json) {
   trace.header = parse_header(json.at("header"));
   trace.verdict.passed = json.at("verdict").at("passed").get<bool>();
   trace.verdict.failures = json.at("verdict").at("failures").get<std::vector<std::string>>();
+  trace.verdict.inconclusive = json.at("verdict").value("inconclusive", std::string());
   for (const Json& step : json.at("steps")) {
     trace.steps.push_back(parse_step(step));
   }
   for (const Json& fault : json.at("faults")) {
     trace.faults.push_back(parse_fault(fault));
   }
-  for (const LinkStatisticField& field : link_statistic_fields()) {
-    trace.link.*field.member = json.at("link_statistics").at(field.name).get<std::uint64_t>();
-  }
+  trace.link = parse_counters<LinkStatistics>(json.at("link_statistics"), link_statistic_fields());
   if (const auto audit = json.find("corruption_audit"); audit != json.end()) {
-    trace.audit = parse_audit(*audit);
+    trace.audit = parse_counters<CorruptionAudit>(*audit, corruption_audit_fields());
   }
   trace.firmware.flags = json.at("firmware_faults").at("flags").get<std::uint32_t>();
   trace.firmware.names = json.at("firmware_faults").at("names").get<std::vector<std::string>>();
@@ -167,12 +169,12 @@ std::string render_run_json(const Trace& trace) {
       {"format", "hilbench-run"},
       {"version", kTraceFormatVersion},
       {"header", header_json(trace.header)},
-      {"verdict", {{"passed", trace.verdict.passed}, {"failures", trace.verdict.failures}}},
+      {"verdict", verdict_json(trace.verdict)},
       {"steps", steps},
       {"faults", faults},
-      {"link_statistics", link_json(trace.link)}};
+      {"link_statistics", counters_json(trace.link, link_statistic_fields())}};
   // Only audited runs have the key, so the run.json of every other run keeps its bytes.
-  if (trace.audit) json["corruption_audit"] = audit_json(*trace.audit);
+  if (trace.audit) json["corruption_audit"] = counters_json(*trace.audit, corruption_audit_fields());
   json["firmware_faults"] = {{"flags", trace.firmware.flags}, {"names", trace.firmware.names}};
   // Invalid UTF-8 in a message (a garbage-byte fault echoed back) is replaced, not fatal.
   return json.dump(kIndent, ' ', false, Json::error_handler_t::replace) + "\n";

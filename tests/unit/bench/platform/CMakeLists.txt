@@ -6,6 +6,7 @@ hil_add_gtest(hil_bench_platform_tests LABELS unit
     inproc_session_test.cpp
     message_link_test.cpp
     protocol_platform_test.cpp
+    tick_lateness_test.cpp
   LIBS hil::bench_session hil::stack_config)
 # hilemu's control channel records, the real-time session's pacing and the real-time clock's
 # waits (under a second).

@@ -50,5 +50,48 @@ TEST(RealtimeSessionUnit, TicksAreNeverCloserThanTheControlPeriodAndAreMeasured)
   EXPECT_LT(sorted[10], session.control_period_us() + 1'500U);
 }
 
+// The steady clock, but a stall can be injected: from then on the clock reads that much later,
+// as if the process had not run meanwhile. No load needed to make a tick late.
+class StallingClock final : public LinkClock {
+ public:
+  explicit StallingClock(transport::Endpoint& endpoint) : steady_(endpoint) {}
+  [[nodiscard]] std::uint64_t now_us() const override { return steady_.now_us() + stalled_us_; }
+  void wait_until(std::uint64_t deadline_us) override {
+    steady_.wait_until(deadline_us > stalled_us_ ? deadline_us - stalled_us_ : 0);
+  }
+  void stall(std::uint64_t us) { stalled_us_ += us; }
+
+ private:
+  SteadyLinkClock steady_;
+  std::uint64_t stalled_us_ = 0;
+};
+
+std::string inconclusive_after_stall(std::uint64_t stall_us) {
+  transport::InprocPair pair = transport::make_inproc_pair(transport::Medium::kByteStream);
+  StallingClock* clock = nullptr;
+  RealtimeSessionConfig with_clock = config();
+  with_clock.clock = [&clock](transport::Endpoint& endpoint) {
+    auto made = std::make_unique<StallingClock>(endpoint);
+    clock = made.get();
+    return made;
+  };
+  RealtimeSession session(std::move(pair.a), with_clock);
+  session.start(stack::dsl::drive_forward({.cm = 10.0, .speed = 0.5}));
+  for (int i = 0; i < 10; ++i) session.tick();
+  clock->stall(stall_us);
+  for (int i = 0; i < 10; ++i) session.tick();
+  return session.inconclusive();
+}
+
+TEST(RealtimeSessionUnit, ATickLaterThanThreeControlPeriodsMakesTheRunInconclusive) {
+  // 100 ms: ten periods late, far past the 30 ms bound. Real load can only add late ticks, so
+  // the count is not pinned; TickLateness's own tests pin the arithmetic.
+  const std::string why = inconclusive_after_stall(100'000);
+  EXPECT_EQ(why.rfind("machine too loaded: ", 0), 0U) << why;
+  EXPECT_NE(why.find(" of 19 control ticks started more than 30 ms (3 control periods) late"),
+            std::string::npos)
+      << why;
+}
+
 }  // namespace
 }  // namespace hil::bench::session

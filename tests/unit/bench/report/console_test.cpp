@@ -35,6 +35,20 @@ TEST(Console, ClosingLineCountsPassedAndFailed) {
   EXPECT_EQ(closing_line({}), "0 passed, 0 failed");
 }
 
+TEST(Console, AnInconclusiveRunIsNeitherPassedNorFailed) {
+  RunSummary loaded = run("wheel_order/mecanum_forward", false, 0.84, {"final x is 27.1 cm"});
+  loaded.inconclusive = "machine too loaded: 3 of 300 control ticks started more than 30 ms late";
+  EXPECT_EQ(progress_line(2, 3, loaded), "[2/3] INCONCLUSIVE wheel_order/mecanum_forward  0.84 s");
+  const std::vector<RunSummary> runs{run("a", true, 0.1), loaded, run("b", false, 0.1, {"x"})};
+  EXPECT_EQ(closing_line(runs), "1 passed, 1 failed, 1 inconclusive");
+  EXPECT_EQ(count_failed(runs), 1U);
+  // The reason takes the failure column; what the expectations said follows, nothing dropped.
+  const std::string table = summary_table(runs);
+  EXPECT_NE(table.find("INCONCLUSIVE  wheel_order/mecanum_forward"), std::string::npos) << table;
+  EXPECT_NE(table.find("machine too loaded: 3 of 300"), std::string::npos) << table;
+  EXPECT_NE(table.find("final x is 27.1 cm"), std::string::npos) << table;
+}
+
 TEST(Console, AuditTotalsSumTheAuditedRunsOnly) {
   std::vector<RunSummary> runs(3, run("x", true, 0.1));
   EXPECT_FALSE(audit_totals_line(runs).has_value());

@@ -48,6 +48,20 @@ TEST(Junit, CountsAndFailureMessages) {
 
 // A real XML parser (libxml2's xmllint, and Python's minidom) must accept the file: escaping
 // mistakes, control bytes or invalid UTF-8 make either reject it.
+TEST(Junit, AnInconclusiveRunIsSkippedWithItsReasonNotFailed) {
+  RunRecord loaded{test::make_example_trace(), false, 0.84, std::nullopt};
+  loaded.trace.verdict = {false, {"final x is 27.1 cm"}, "machine too loaded: 2 of 300 ticks"};
+  const std::vector<RunSummary> runs{summarize(loaded)};
+  const std::string xml = render_junit_xml(runs);
+  EXPECT_NE(xml.find("tests=\"1\" failures=\"0\" errors=\"0\" skipped=\"1\""),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<skipped message=\"machine too loaded: 2 of 300 ticks\"/>"),
+            std::string::npos)
+      << xml;
+  EXPECT_EQ(xml.find("<failure"), std::string::npos) << xml;
+}
+
 TEST(Junit, FileIsValidXmlForRealParsers) {
   const test::TempDir dir("junit");
   const std::filesystem::path file = dir.path() / "nested" / "junit.xml";

@@ -71,6 +71,17 @@ TEST(TraceFiles, TheCorruptionAuditIsInRunJsonOfAuditedRunsOnly) {
   EXPECT_FALSE(read_trace_directory(dir.path() / "plain", {})->audit.has_value());
 }
 
+TEST(TraceFiles, AnInconclusiveVerdictReadsBackAndOnlyItHasTheKey) {
+  const test::TempDir dir("trace-inconclusive");
+  Trace loaded = test::make_example_trace();
+  loaded.verdict.passed = false;
+  loaded.verdict.inconclusive = "machine too loaded: 1 of 300 control ticks started late";
+  ASSERT_TRUE(write_trace_directory(dir.path() / "run", loaded, {}).ok());
+  const auto read = read_trace_directory(dir.path() / "run", {});
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  EXPECT_EQ(read->verdict, loaded.verdict);
+}
+
 TEST(TraceFiles, ManifestListsEachFileWithSizeAndHash) {
   const test::TempDir dir("trace-manifest");
   const Trace trace = test::make_example_trace();

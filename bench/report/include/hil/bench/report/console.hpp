@@ -25,7 +25,7 @@ namespace hil::bench::report {
 // Nothing when no run was audited.
 [[nodiscard]] std::optional<std::string> audit_totals_line(std::span<const RunSummary> runs);
 
-// Exactly "N passed, N failed", without a line end.
+// Exactly "N passed, N failed", without a line end; ", N inconclusive" follows when a run was.
 [[nodiscard]] std::string closing_line(std::span<const RunSummary> runs);
 
 }  // namespace hil::bench::report

@@ -27,6 +27,7 @@ struct RunSummary {
   std::string link_spec;
   bool passed = false;
   std::vector<std::string> failures;
+  std::string inconclusive;  // why the run says nothing about the robot (trace::Verdict)
   std::vector<trace::StepResult> steps;
   std::uint64_t simulated_us = 0;
   double wall_time_s = 0.0;
@@ -43,6 +44,13 @@ struct RunSummary {
 [[nodiscard]] RunSummary summarize(const RunRecord& record);
 
 [[nodiscard]] std::size_t count_passed(std::span<const RunSummary> runs);
+// Runs that failed the robot: neither passed nor inconclusive.
+[[nodiscard]] std::size_t count_failed(std::span<const RunSummary> runs);
+[[nodiscard]] std::size_t count_inconclusive(std::span<const RunSummary> runs);
+// PASS, FAIL or INCONCLUSIVE, as every report writes a run's result.
+[[nodiscard]] const char* result_word(const RunSummary& run);
+// The reason a report shows first: the inconclusive run's, else the first failure, else "".
+[[nodiscard]] std::string first_reason(const RunSummary& run);
 [[nodiscard]] std::size_t count_passed_steps(const RunSummary& run);
 
 }  // namespace hil::bench::report

@@ -30,6 +30,8 @@ class InprocRunSession final : public RunSession {
     return session_.command_audit();
   }
   [[nodiscard]] std::string failure() const override { return {}; }
+  // Lockstep: the simulated clock waits for the bench, so no machine is too slow for it.
+  [[nodiscard]] std::string inconclusive() const override { return {}; }
 
   [[nodiscard]] InprocSession& session() { return session_; }
 

@@ -5,6 +5,7 @@
 // With a spawned hilemu the session also owns the process and reads ground truth from its
 // control channel; over a link it did not spawn there is no truth and no way to the plant.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "hil/bench/hilemu_client/hilemu_process.hpp"
 #include "hil/bench/session/message_link.hpp"
 #include "hil/bench/session/run_session.hpp"
+#include "hil/bench/session/tick_lateness.hpp"
 #include "hil/bench/session/wire_tap.hpp"
 #include "hil/stack/robot_config.hpp"
 
@@ -30,6 +32,9 @@ struct RealtimeSessionConfig {
   // Link fault channels between the wire and the platform, on the steady clock (the CAN bus
   // model when the link carries CAN frames). Without, nothing is added to the run.
   std::optional<faults::CanBusConfig> link_faults;
+  // The session's clock over its link; empty: the steady clock (SteadyLinkClock). A seam for
+  // tests that make ticks late without loading the machine.
+  std::function<std::unique_ptr<LinkClock>(transport::Endpoint&)> clock;
 };
 
 class RealtimeSession final : public RunSession {
@@ -58,6 +63,8 @@ class RealtimeSession final : public RunSession {
   // The firmware runs in another process or on a board: nothing to audit here.
   [[nodiscard]] const CommandAudit* command_audit() const override { return nullptr; }
   [[nodiscard]] std::string failure() const override;
+  // Ticks that started too late since start() (TickLateness): the machine could not keep up.
+  [[nodiscard]] std::string inconclusive() const override { return lateness_.verdict(); }
 
   // Wall time between the starts of consecutive ticks since start(), for jitter figures.
   [[nodiscard]] const std::vector<std::uint32_t>& tick_periods_us() const { return periods_us_; }
@@ -74,7 +81,7 @@ class RealtimeSession final : public RunSession {
   faults::FaultyEndpoint* faulty_ = nullptr;
   std::unique_ptr<transport::Endpoint> link_endpoint_;  // the tap, or the fault channels over it
   std::unique_ptr<MessageLink> link_;
-  std::unique_ptr<SteadyLinkClock> clock_;
+  std::unique_ptr<LinkClock> clock_;
   std::unique_ptr<ProtocolPlatform> platform_;
   std::unique_ptr<stack::Runner> runner_;
   transport::LinkSpec link_spec_;
@@ -82,6 +89,7 @@ class RealtimeSession final : public RunSession {
   std::uint64_t connect_timeout_us_;
   std::optional<std::uint64_t> last_tick_us_;
   std::vector<std::uint32_t> periods_us_;
+  TickLateness lateness_;
 };
 
 }  // namespace hil::bench::session

@@ -175,6 +175,9 @@ struct FirmwareFaults {
 struct Verdict {
   bool passed = false;
   std::vector<std::string> failures;  // every failed expectation, in the order checked
+  // Why the run says nothing about the robot ("machine too loaded: ..."); then it neither
+  // passed nor failed, and `failures` are what the expectations said, not a verdict.
+  std::string inconclusive;
   friend bool operator==(const Verdict&, const Verdict&) = default;
 };
 
