@@ -14,5 +14,6 @@ hil_add_gtest(hil_bench_scenario_tests
     wheel_pattern_test.cpp
     ${PROJECT_SOURCE_DIR}/bench/app/src/link_option.cpp
     ${PROJECT_SOURCE_DIR}/bench/app/src/run_command.cpp
-  LIBS hil::bench_job hil::bench_scenario hil::bench_report hil::bench_trace hil::protocol hil::cli CLI11::CLI11)
+  LIBS hil::bench_job hil::bench_scenario hil::bench_session hil::bench_report hil::bench_trace hil::protocol hil::cli
+    CLI11::CLI11)
 target_include_directories(hil_bench_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/app/src)
