@@ -78,11 +78,13 @@ def test_setup_errors_name_the_key_and_what_to_do(fixtures):
 
 
 def test_missions_run_in_threads_with_the_gil_released(fixtures):
-    # 60 s of simulated standing still: long enough in wall time for the threads to overlap.
+    # 600 s of simulated standing still: about a second of wall time on a quiet 2-core machine
+    # (lockstep runs some 500x real time), so two threads released from the GIL overlap by far
+    # more than the 0.3 s asked below, while missions that held it would not overlap at all.
     def standing():
         bench = Bench(str(fixtures / "robots/mecanum.yaml"), str(fixtures / "plants/mecanum.yaml"),
-                      max_duration="70 s")
-        return bench.run(wait_seconds(60), name="standing").trace_hash
+                      max_duration="610 s")
+        return bench.run(wait_seconds(600), name="standing").trace_hash
 
     alone = standing()
     hashes, windows = [], []
